@@ -1,0 +1,74 @@
+"""Read OpenFOAM ascii fields (lagrangian IOFields and volField internal
+fields) into numpy arrays.  Only what the tests and post-processing need:
+uniform or nonuniform List<scalar>, List<vector>, List<label>."""
+
+import re
+import numpy as np
+
+_header_end = re.compile(r"^// \* \* \*.*$", re.M)
+
+
+def _body(path):
+    with open(path) as f:
+        text = f.read()
+    m = _header_end.search(text)
+    return text[m.end():] if m else text
+
+
+def _parse_list(s):
+    """s starts at 'N\\n(' or 'N{value}' ; returns np.array."""
+    s = s.lstrip()
+    m = re.match(r"(\d+)\s*(\{|\()", s)
+    if not m:
+        raise ValueError("not an OpenFOAM list: %r" % s[:40])
+    n = int(m.group(1))
+    if m.group(2) == "{":
+        inner = s[m.end():s.index("}", m.end())].strip()
+        val = _parse_value(inner)
+        return np.tile(val, (n, 1)) if val.ndim else np.full(n, float(val))
+    # nonuniform list: find matching closing paren
+    depth = 0
+    start = m.end() - 1
+    for i in range(start, len(s)):
+        c = s[i]
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0:
+                end = i
+                break
+    inner = s[start + 1:end]
+    if "(" in inner:
+        vals = re.findall(r"\(([^()]*)\)", inner)
+        arr = np.array([[float(x) for x in v.split()] for v in vals])
+        return arr.reshape(n, -1) if n else np.zeros((0, 3))
+    arr = np.array([float(x) for x in inner.split()])
+    assert arr.size == n, (arr.size, n)
+    return arr
+
+
+def _parse_value(s):
+    s = s.strip()
+    if s.startswith("("):
+        return np.array([float(x) for x in s.strip("()").split()])
+    return np.array(float(s))
+
+
+def read_list(path):
+    """A lagrangian IOField (scalar, label or vector) as a numpy array."""
+    return _parse_list(_body(path))
+
+
+def read_internal(path, ncells=None):
+    """internalField of a volField."""
+    b = _body(path)
+    m = re.search(r"internalField\s+(uniform|nonuniform)\s+", b)
+    rest = b[m.end():]
+    if m.group(1) == "uniform":
+        val = _parse_value(rest[:rest.index(";")])
+        if ncells is None:
+            return val
+        return np.tile(val, (ncells, 1)) if val.ndim else np.full(ncells, float(val))
+    rest = re.sub(r"^List<\w+>\s*", "", rest)
+    return _parse_list(rest)
