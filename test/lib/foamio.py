@@ -61,9 +61,9 @@ def read_list(path):
 
 
 def read_internal(path, ncells=None):
-    """internalField of a volField."""
+    """internalField of a volField, or the value of a DimensionedField."""
     b = _body(path)
-    m = re.search(r"internalField\s+(uniform|nonuniform)\s+", b)
+    m = re.search(r"(?:internalField|\nvalue)\s+(uniform|nonuniform)\s+", b)
     rest = b[m.end():]
     if m.group(1) == "uniform":
         val = _parse_value(rest[:rest.index(";")])

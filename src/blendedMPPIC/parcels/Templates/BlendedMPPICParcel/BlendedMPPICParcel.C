@@ -26,7 +26,8 @@ Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 )
 :
     ParcelType(p),
-    dUForce_(p.dUForce_)
+    dUForce_(p.dUForce_),
+    DDt_(p.DDt_)
 {}
 
 
@@ -38,7 +39,8 @@ Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 )
 :
     ParcelType(p, mesh),
-    dUForce_(p.dUForce_)
+    dUForce_(p.dUForce_),
+    DDt_(p.DDt_)
 {}
 
 
@@ -62,6 +64,7 @@ bool Foam::BlendedMPPICParcel<ParcelType>::move
     )
     {
         dUForce_ = Zero;
+        DDt_ = 0;
     }
 
     return ParcelType::move(cloud, td, trackTime);
@@ -77,16 +80,30 @@ void Foam::BlendedMPPICParcel<ParcelType>::calc
     const scalar dt
 )
 {
-    const vector U0 = this->U();
-
-    ParcelType::calc(cloud, td, dt);
-
-    // In the correction passes the forces are off, but calc still runs
-    // (constrainDirection can nudge U on reduced-dimension meshes)
-    if (td.part() == trackingData::tpLinearTrack)
+    if (td.part() != trackingData::tpLinearTrack)
     {
-        dUForce_ += this->U() - U0;
+        // Forces are off in the correction passes, but calc still runs
+        // (constrainDirection can nudge U on reduced-dimension meshes)
+        ParcelType::calc(cloud, td, dt);
+        return;
     }
+
+    if (recordDrag_)
+    {
+        // Sp of the coupled forces, as KinematicParcel::calcVelocity
+        // evaluates it at the start of the sub-step
+        typename TrackCloudType::parcelType& p =
+            static_cast<typename TrackCloudType::parcelType&>(*this);
+        const scalar mass = this->mass();
+        const scalar Re = this->Re(td);
+        const forceSuSp Fcp =
+            cloud.forces().calcCoupled(p, td, dt, mass, Re, td.muc());
+        DDt_ += dt*Fcp.Sp()/cloud.forces().massEff(p, td, mass);
+    }
+
+    const vector U0 = this->U();
+    ParcelType::calc(cloud, td, dt);
+    dUForce_ += this->U() - U0;
 }
 
 

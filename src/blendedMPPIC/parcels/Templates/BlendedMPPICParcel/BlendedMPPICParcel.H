@@ -25,7 +25,9 @@ Description
 
     The increment dUForce is summed in calc() during the linear-track pass
     only (forces are switched off in the correction passes) and reset at the
-    first entry of each linear-track pass.  So it holds drag, gravity and any
+    first entry of each linear-track pass.  When recordDrag() is on (the
+    implicit BAM scheme), DDt sums dt Sp/massEff of the coupled forces over
+    the same sub-steps: the drag coefficient per unit mass times the step.  So it holds drag, gravity and any
     other particle force, but no wall-rebound impulse from a patch
     interaction and no injection velocity.  A parcel that changes processor
     during the pass arrives with stepFraction > 0 and keeps its partial sum,
@@ -87,6 +89,15 @@ protected:
         //- Velocity increment from the particle forces over the step [m/s]
         vector dUForce_;
 
+        //- Drag coefficient per unit mass times time, over the step [-]
+        scalar DDt_;
+
+
+    // Private static data
+
+        //- Whether calc() records DDt (costs one more force evaluation)
+        static bool recordDrag_;
+
 
 public:
 
@@ -99,7 +110,7 @@ public:
         AddToPropertyList
         (
             ParcelType,
-            " (dUForcex dUForcey dUForcez)"
+            " (dUForcex dUForcey dUForcez) DDt"
         );
 
 
@@ -186,6 +197,15 @@ public:
 
             //- Forces-only velocity increment of the current step
             inline vector& dUForce();
+
+            //- Drag coefficient per unit mass times time, current step
+            inline scalar DDt() const;
+
+            //- Whether the parcels record DDt (set by the packing model)
+            static bool& recordDrag()
+            {
+                return recordDrag_;
+            }
 
 
         // Tracking

@@ -28,7 +28,8 @@ inline Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 )
 :
     ParcelType(mesh, coordinates, celli, tetFacei, tetPti),
-    dUForce_(Zero)
+    dUForce_(Zero),
+    DDt_(0)
 {}
 
 
@@ -41,7 +42,8 @@ inline Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 )
 :
     ParcelType(mesh, position, celli),
-    dUForce_(Zero)
+    dUForce_(Zero),
+    DDt_(0)
 {}
 
 
@@ -59,6 +61,13 @@ template<class ParcelType>
 inline Foam::vector& Foam::BlendedMPPICParcel<ParcelType>::dUForce()
 {
     return dUForce_;
+}
+
+
+template<class ParcelType>
+inline Foam::scalar Foam::BlendedMPPICParcel<ParcelType>::DDt() const
+{
+    return DDt_;
 }
 
 

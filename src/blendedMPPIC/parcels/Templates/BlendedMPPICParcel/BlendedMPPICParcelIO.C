@@ -27,6 +27,10 @@ Foam::string Foam::BlendedMPPICParcel<ParcelType>::propertyList_ =
 
 
 template<class ParcelType>
+bool Foam::BlendedMPPICParcel<ParcelType>::recordDrag_ = false;
+
+
+template<class ParcelType>
 const std::size_t Foam::BlendedMPPICParcel<ParcelType>::sizeofFields
 (
     sizeof(BlendedMPPICParcel<ParcelType>) - sizeof(ParcelType)
@@ -45,19 +49,21 @@ Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 )
 :
     ParcelType(mesh, is, readFields, newFormat),
-    dUForce_(Zero)
+    dUForce_(Zero),
+    DDt_(0)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
-            is >> dUForce_;
+            is >> dUForce_ >> DDt_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
             // Non-native label or scalar size
             is.beginRawRead();
             readRawScalar(is, dUForce_.data(), vector::nComponents);
+            readRawScalar(is, &DDt_);
             is.endRawRead();
         }
         else
@@ -78,22 +84,24 @@ void Foam::BlendedMPPICParcel<ParcelType>::readFields(CloudType& c)
 
     ParcelType::readFields(c);
 
-    // Optional: a case started from stock MPPIC output has no dUForce, and
-    // the increment is rebuilt in the first linear track anyway
+    // Optional: a case started from stock MPPIC output has neither, and
+    // both are rebuilt in the first linear track anyway
     IOField<vector> dUForce
     (
         c.fieldIOobject("dUForce", IOobject::READ_IF_PRESENT),
         valid
     );
-    if (dUForce.size() != c.size())
-    {
-        return;
-    }
+    IOField<scalar> DDt
+    (
+        c.fieldIOobject("DDt", IOobject::READ_IF_PRESENT),
+        valid
+    );
 
     label i = 0;
     for (BlendedMPPICParcel<ParcelType>& p : c)
     {
-        p.dUForce_ = dUForce[i];
+        if (dUForce.size() == c.size()) p.dUForce_ = dUForce[i];
+        if (DDt.size() == c.size()) p.DDt_ = DDt[i];
         ++i;
     }
 }
@@ -108,15 +116,18 @@ void Foam::BlendedMPPICParcel<ParcelType>::writeFields(const CloudType& c)
     const label np = c.size();
 
     IOField<vector> dUForce(c.fieldIOobject("dUForce", IOobject::NO_READ), np);
+    IOField<scalar> DDt(c.fieldIOobject("DDt", IOobject::NO_READ), np);
 
     label i = 0;
     for (const BlendedMPPICParcel<ParcelType>& p : c)
     {
         dUForce[i] = p.dUForce();
+        DDt[i] = p.DDt();
         ++i;
     }
 
     dUForce.write(np > 0);
+    DDt.write(np > 0);
 }
 
 
@@ -136,6 +147,7 @@ void Foam::BlendedMPPICParcel<ParcelType>::writeProperties
         ParcelType::writeProperty(os, Name, Value, namesOnly, delim, filters)
 
     writeProp("dUForce", dUForce_);
+    writeProp("DDt", DDt_);
 
     #undef writeProp
 }
@@ -154,11 +166,13 @@ void Foam::BlendedMPPICParcel<ParcelType>::readObjects
     if (!c.size()) return;
 
     const auto& dUForce = cloud::lookupIOField<vector>("dUForce", obr);
+    const auto& DDt = cloud::lookupIOField<scalar>("DDt", obr);
 
     label i = 0;
     for (BlendedMPPICParcel<ParcelType>& p : c)
     {
-        p.dUForce() = dUForce[i];
+        p.dUForce_ = dUForce[i];
+        p.DDt_ = DDt[i];
         ++i;
     }
 }
@@ -177,11 +191,13 @@ void Foam::BlendedMPPICParcel<ParcelType>::writeObjects
     const label np = c.size();
 
     auto& dUForce = cloud::createIOField<vector>("dUForce", np, obr);
+    auto& DDt = cloud::createIOField<scalar>("DDt", np, obr);
 
     label i = 0;
     for (const BlendedMPPICParcel<ParcelType>& p : c)
     {
         dUForce[i] = p.dUForce();
+        DDt[i] = p.DDt();
         ++i;
     }
 }
@@ -199,7 +215,8 @@ Foam::Ostream& Foam::operator<<
     if (os.format() == IOstream::ASCII)
     {
         os  << static_cast<const ParcelType&>(p)
-            << token::SPACE << p.dUForce();
+            << token::SPACE << p.dUForce()
+            << token::SPACE << p.DDt();
     }
     else
     {

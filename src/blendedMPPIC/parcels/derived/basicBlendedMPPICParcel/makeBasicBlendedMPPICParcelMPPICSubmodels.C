@@ -15,7 +15,8 @@ License
 
 Description
     Run-time selection tables of the MPPIC sub-models (damping, isotropy,
-    packing) and the turbulent dispersion models for basicBlendedMPPICCloud.
+    packing, with the blended acceleration packing model) and the turbulent
+    dispersion models for basicBlendedMPPICCloud.
     Kept apart from the kinematic ones so the two units compile in parallel.
 
 \*---------------------------------------------------------------------------*/
@@ -30,12 +31,14 @@ Description
 #include "makeMPPICParcelIsotropyModels.H"
 #include "makeMPPICParcelPackingModels.H"
 #include "makeParcelTurbulenceDispersionModels.H"
+#include "BlendedAcceleration.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 makeMPPICParcelDampingModels(basicBlendedMPPICCloud);
 makeMPPICParcelIsotropyModels(basicBlendedMPPICCloud);
 makeMPPICParcelPackingModels(basicBlendedMPPICCloud);
+makePackingModelType(BlendedAcceleration, basicBlendedMPPICCloud);
 
 namespace Foam
 {

@@ -1,0 +1,133 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | blendedMPPIC: blended acceleration model for
+   \\    /   O peration     | OpenFOAM's MP-PIC
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of blendedMPPIC, an extension of OpenFOAM (ESI v1912).
+
+    blendedMPPIC is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "blendedAccelerationKernel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace
+{
+
+// Mass-weighted sum over each cell of a parcel quantity
+template<class Type>
+void cellMassSum
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const UList<Type>& value,
+    List<Type>& sum
+)
+{
+    sum.setSize(nCells);
+    sum = Zero;
+    forAll(cellOf, p)
+    {
+        sum[cellOf[p]] += mass[p]*value[p];
+    }
+}
+
+} // End anonymous namespace
+} // End namespace Foam
+
+
+void Foam::BAM::splitCorrection
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const UList<vector>& dU,
+    const scalarUList& phi,
+    UList<vector>& correction
+)
+{
+    scalarList M(nCells, Zero);
+    forAll(cellOf, p)
+    {
+        M[cellOf[p]] += mass[p];
+    }
+
+    List<vector> meanDU;
+    cellMassSum(nCells, cellOf, mass, dU, meanDU);
+    forAll(meanDU, c)
+    {
+        if (M[c] > 0)
+        {
+            meanDU[c] /= M[c];
+        }
+    }
+
+    forAll(cellOf, p)
+    {
+        const label c = cellOf[p];
+        correction[p] = phi[c]*(meanDU[c] - dU[p]);
+    }
+}
+
+
+void Foam::BAM::implicitVelocity
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const scalarUList& DDt,
+    const UList<vector>& dUA,
+    const UList<vector>& u0,
+    const scalarUList& phi,
+    UList<vector>& u1
+)
+{
+    scalarList M(nCells, Zero);
+    forAll(cellOf, p)
+    {
+        M[cellOf[p]] += mass[p];
+    }
+
+    // M*Abar*dt
+    List<vector> MdUA;
+    cellMassSum(nCells, cellOf, mass, dUA, MdUA);
+
+    // u1 holds b_p/a_p from here on
+    List<vector> MDb(nCells, Zero);     // sum m_p DDt_p b_p/a_p
+    scalarList MDa(nCells, Zero);       // sum m_p DDt_p/a_p
+    forAll(cellOf, p)
+    {
+        const label c = cellOf[p];
+        const scalar f = phi[c];
+        const scalar a = 1 + (1 - f)*DDt[p];
+        u1[p] = (u0[p] + (1 - f)*dUA[p] + f*MdUA[c]/M[c])/a;
+        MDb[c] += mass[p]*DDt[p]*u1[p];
+        MDa[c] += mass[p]*DDt[p]/a;
+    }
+
+    forAll(cellOf, p)
+    {
+        const label c = cellOf[p];
+        const scalar f = phi[c];
+        if (f > 0)
+        {
+            // dt*phi*S with S = (MDb/M)/(1 + phi*MDa/M)
+            const vector phiSdt = f*MDb[c]/(M[c] + f*MDa[c]);
+            u1[p] -= phiSdt/(1 + (1 - f)*DDt[p]);
+        }
+    }
+}
+
+
+// ************************************************************************* //

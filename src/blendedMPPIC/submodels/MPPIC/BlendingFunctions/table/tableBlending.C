@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | blendedMPPIC: blended acceleration model for
+   \\    /   O peration     | OpenFOAM's MP-PIC
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of blendedMPPIC, an extension of OpenFOAM (ESI v1912).
+
+    blendedMPPIC is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "tableBlending.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace BlendingFunctions
+{
+    defineTypeNameAndDebug(table, 0);
+    addToRunTimeSelectionTable(BlendingFunction, table, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::BlendingFunctions::table::table
+(
+    const dictionary& dict,
+    const scalar alphaPacked
+)
+:
+    BlendingFunction(dict, alphaPacked),
+    phi_()
+{
+    if (!dict.found("phi"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "missing keyword 'phi' (a Function1 of theta with values in"
+            << " [0, 1], not decreasing) in " << dict.name()
+            << exit(FatalIOError);
+    }
+    phi_ = Function1<scalar>::New("phi", dict);
+
+    // Sampling catches what the user most likely got wrong: a decreasing
+    // entry or values outside [0, 1]
+    const label n = 1000;
+    scalar prev = -VGREAT;
+    for (label i = 0; i <= n; ++i)
+    {
+        const scalar theta = scalar(i)/n;
+        const scalar v = phi_->value(theta);
+
+        if (!(v >= 0 && v <= 1))
+        {
+            FatalIOErrorInFunction(dict)
+                << "phi(" << theta << ") = " << v << ": the values of phi"
+                << " must be in [0, 1]" << exit(FatalIOError);
+        }
+        if (v < prev - SMALL)
+        {
+            FatalIOErrorInFunction(dict)
+                << "phi is not monotone: phi(" << theta << ") = " << v
+                << " < phi(" << scalar(i - 1)/n << ") = " << prev
+                << "; phi must not decrease with theta" << exit(FatalIOError);
+        }
+        prev = v;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::BlendingFunctions::table::info(Ostream& os) const
+{
+    os  << type() << " (" << phi_->type() << ", phi(0) = " << phi_->value(0)
+        << ", phi(" << alphaPacked_ << ") = " << phi_->value(alphaPacked_)
+        << ")";
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,417 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | blendedMPPIC: blended acceleration model for
+   \\    /   O peration     | OpenFOAM's MP-PIC
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of blendedMPPIC, an extension of OpenFOAM (ESI v1912).
+
+    blendedMPPIC is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "BlendedAcceleration.H"
+#include "blendedAccelerationKernel.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::Enum
+<
+    typename Foam::PackingModels::BlendedAcceleration<CloudType>::scheme
+>
+Foam::PackingModels::BlendedAcceleration<CloudType>::schemeNames
+({
+    { scheme::split, "split" },
+    { scheme::implicit, "implicit" },
+});
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::dictionary&
+Foam::PackingModels::BlendedAcceleration<CloudType>::coeffsDict
+(
+    const dictionary& dict
+)
+{
+    const word name(typeName + "Coeffs");
+    if (!dict.isDict(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "missing sub-dictionary '" << name << "' in " << dict.name()
+            << " (packingModel " << typeName << ")" << exit(FatalIOError);
+    }
+    return dict.subDict(name);
+}
+
+
+template<class CloudType>
+Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
+(
+    const dictionary& coeffs
+)
+{
+    // The stock contact-stress models; none would make BAM a pure blend of
+    // drag and gravity, which is allowed but then says so
+    static const wordList allowed({"explicit", "implicit", "none"});
+
+    if (!coeffs.found("packingModel"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "missing keyword 'packingModel' (the inner contact-stress"
+            << " model) in " << coeffs.name() << "; allowed " << allowed
+            << exit(FatalIOError);
+    }
+    const word type(coeffs.get<word>("packingModel"));
+    if (!allowed.found(type))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "packingModel " << type << " in " << coeffs.name()
+            << " is not an allowed inner packing model; allowed " << allowed
+            << exit(FatalIOError);
+    }
+    return type;
+}
+
+
+template<class CloudType>
+typename Foam::PackingModels::BlendedAcceleration<CloudType>::scheme
+Foam::PackingModels::BlendedAcceleration<CloudType>::readScheme
+(
+    const dictionary& coeffs
+)
+{
+    if (!coeffs.found("scheme"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "missing keyword 'scheme' in " << coeffs.name()
+            << "; allowed " << schemeNames << exit(FatalIOError);
+    }
+    const word name(coeffs.get<word>("scheme"));
+    if (!schemeNames.found(name))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "scheme " << name << " in " << coeffs.name()
+            << " is not a blended acceleration scheme; allowed "
+            << schemeNames << exit(FatalIOError);
+    }
+    return schemeNames[name];
+}
+
+
+template<class CloudType>
+Foam::autoPtr<Foam::PackingModel<CloudType>>
+Foam::PackingModels::BlendedAcceleration<CloudType>::newInner
+(
+    const dictionary& coeffs,
+    CloudType& owner
+)
+{
+    innerType(coeffs);
+    return PackingModel<CloudType>::New(coeffs, owner);
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked
+(
+    const dictionary& coeffs
+)
+{
+    const word type(innerType(coeffs));
+    const word name(type + "Coeffs");
+    const dictionary* psm =
+        coeffs.isDict(name)
+      ? coeffs.subDict(name).subDictPtr("particleStressModel")
+      : nullptr;
+
+    if (psm == nullptr || !psm->found("alphaPacked"))
+    {
+        if (type == "none" && coeffs.found("alphaPacked"))
+        {
+            return coeffs.get<scalar>("alphaPacked");
+        }
+        FatalIOErrorInFunction(coeffs)
+            << "missing keyword 'alphaPacked' (close pack, in (0, 1)): give"
+            << " it in " << name << ".particleStressModel"
+            << (type == "none" ? " or in " + coeffs.name() : string())
+            << exit(FatalIOError);
+    }
+    return psm->get<scalar>("alphaPacked");
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::report
+(
+    const labelUList& cellOf,
+    const scalarUList& mass
+) const
+{
+    // sum m, sum m phi, parcels at phi = 1
+    vector sums(Zero);
+    forAll(cellOf, p)
+    {
+        const scalar f = phi_[cellOf[p]];
+        sums += vector(mass[p], mass[p]*f, f >= 1 ? 1 : 0);
+    }
+    reduce(sums, sumOp<vector>());
+    const label n = returnReduce(cellOf.size(), sumOp<label>());
+
+    Info<< "    Blended acceleration: mean phi = "
+        << (sums.x() > 0 ? sums.y()/sums.x() : 0)
+        << ", fraction of parcels at phi = 1: " << (n > 0 ? sums.z()/n : 0)
+        << endl;
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::checkMomentum
+(
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const UList<vector>& dU,
+    const UList<vector>& corr
+) const
+{
+    // What the blend adds to the particle momentum of each cell, relative
+    // to the momentum change sum m |dU| of the cell over the step: zero to
+    // round-off for split; for implicit it is the change of the drag
+    // impulse, which the gas gets back through UTrans
+    const label nCells = phi_.size();
+    vectorField added(nCells, Zero);
+    scalarField scale(nCells, Zero);
+    forAll(cellOf, p)
+    {
+        added[cellOf[p]] += mass[p]*corr[p];
+        scale[cellOf[p]] += mass[p]*mag(dU[p]);
+    }
+    scalar worst = 0;
+    forAll(added, c)
+    {
+        if (scale[c] > 0)
+        {
+            worst = max(worst, mag(added[c])/scale[c]);
+        }
+    }
+    Info<< "    Blended acceleration check: max over cells |sum m dU_BAM|"
+        << "/sum m |dU| = " << returnReduce(worst, maxOp<scalar>())
+        << ", total sum m dU_BAM = " << returnReduce(sum(added), sumOp<vector>())
+        << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    PackingModel<CloudType>(owner),
+    coeffs_(coeffsDict(dict)),
+    scheme_(readScheme(coeffs_)),
+    inner_(newInner(coeffs_, owner)),
+    blending_(),
+    theta_
+    (
+        IOobject
+        (
+            owner.name() + ":thetaBAM",
+            owner.db().time().timeName(),
+            owner.mesh(),
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        owner.mesh(),
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    phi_
+    (
+        IOobject
+        (
+            owner.name() + ":phiBAM",
+            owner.db().time().timeName(),
+            owner.mesh(),
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        owner.mesh(),
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    )
+{
+    if (!coeffs_.isDict("blendingFunction"))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "missing sub-dictionary 'blendingFunction' in "
+            << coeffs_.name() << " (type linear | smoothStep | power | table)"
+            << exit(FatalIOError);
+    }
+    blending_ =
+        BlendingFunction::New
+        (
+            coeffs_.subDict("blendingFunction"),
+            alphaPacked(coeffs_)
+        );
+
+    // The implicit scheme needs each parcel's drag coefficient over the
+    // step, which the parcels then record in the linear track
+    CloudType::parcelType::recordDrag() = (scheme_ == scheme::implicit);
+
+    Info<< "    Blended acceleration: scheme " << schemeNames[scheme_]
+        << ", inner packing model " << inner_->type() << ", phi ";
+    blending_->info(Info);
+    Info<< endl;
+}
+
+
+template<class CloudType>
+Foam::autoPtr<Foam::PackingModel<CloudType>>
+Foam::PackingModels::BlendedAcceleration<CloudType>::clone() const
+{
+    FatalErrorInFunction
+        << "The blended acceleration model cannot be cloned: MPPIC is"
+        << " transient only and nothing copies its packing model"
+        << exit(FatalError);
+
+    return nullptr;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
+(
+    const bool store
+)
+{
+    inner_->cacheFields(store);
+
+    if (!store)
+    {
+        return;
+    }
+
+    typedef typename CloudType::parcelType parcelType;
+
+    CloudType& cloud = this->owner();
+    const fvMesh& mesh = cloud.mesh();
+    const scalar dt = cloud.db().time().deltaTValue();
+    const bool damping = cloud.dampingModel().active();
+    const label n = cloud.size();
+    const label nCells = mesh.nCells();
+
+    labelList cellOf(n);
+    scalarList mass(n);
+    List<vector> inner(n), dU(n);
+
+    scalarField& theta = theta_.primitiveFieldRef();
+    theta = Zero;
+
+    // The increment of each parcel over the step: forces (linear track),
+    // damping correction (still in UCorrect after the damping passes),
+    // contact stress (the inner model, with the averages of this pass)
+    label i = 0;
+    for (parcelType& p : cloud)
+    {
+        cellOf[i] = p.cell();
+        mass[i] = p.nParticle()*p.mass();
+        inner[i] = inner_->velocityCorrection(p, dt);
+        dU[i] = p.dUForce() + inner[i];
+        if (damping)
+        {
+            dU[i] += p.UCorrect();
+        }
+        theta[cellOf[i]] += p.nParticle()*p.volume();
+        ++i;
+    }
+    theta /= mesh.V();
+    theta_.correctBoundaryConditions();
+
+    phi_.primitiveFieldRef() = blending_->value(theta);
+    phi_.correctBoundaryConditions();
+    const scalarField& phi = phi_.primitiveField();
+
+    List<vector> corr(n);
+
+    if (scheme_ == scheme::split)
+    {
+        BAM::splitCorrection(nCells, cellOf, mass, dU, phi, corr);
+    }
+    else
+    {
+        // The stock result U1 = U + inner written as an Euler implicit
+        // step u1 = (u0 + dUA)/(1 + DDt) with the recorded DDt: the
+        // correction is then exactly zero where phi = 0
+        scalarList DDt(n);
+        List<vector> u0(n), dUA(n), u1(n);
+        i = 0;
+        for (const parcelType& p : cloud)
+        {
+            const vector U1 = p.U() + inner[i];
+            DDt[i] = p.DDt();
+            u0[i] = U1 - dU[i];
+            dUA[i] = dU[i] + DDt[i]*U1;
+            ++i;
+        }
+
+        BAM::implicitVelocity(nCells, cellOf, mass, DDt, dUA, u0, phi, u1);
+
+        forAll(corr, i)
+        {
+            corr[i] = u1[i] - (u0[i] + dUA[i])/(1 + DDt[i]);
+        }
+
+        // The particles' drag impulse changed: the gas gets the opposite
+        if (cloud.solution().coupled())
+        {
+            vectorField& UTrans = cloud.UTrans().field();
+            forAll(corr, i)
+            {
+                UTrans[cellOf[i]] -= mass[i]*corr[i];
+            }
+        }
+    }
+
+    i = 0;
+    for (parcelType& p : cloud)
+    {
+        p.UCorrect() = inner[i] + corr[i];
+        ++i;
+    }
+
+    if (debug)
+    {
+        checkMomentum(cellOf, mass, dU, corr);
+    }
+
+    report(cellOf, mass);
+}
+
+
+template<class CloudType>
+Foam::vector
+Foam::PackingModels::BlendedAcceleration<CloudType>::velocityCorrection
+(
+    typename CloudType::parcelType& p,
+    const scalar deltaT
+) const
+{
+    return p.UCorrect();
+}
+
+
+// ************************************************************************* //

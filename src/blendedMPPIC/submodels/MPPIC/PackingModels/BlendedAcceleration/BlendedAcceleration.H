@@ -1,0 +1,256 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | blendedMPPIC: blended acceleration model for
+   \\    /   O peration     | OpenFOAM's MP-PIC
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of blendedMPPIC, an extension of OpenFOAM (ESI v1912).
+
+    blendedMPPIC is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::PackingModels::BlendedAcceleration
+
+Group
+    grpLagrangianIntermediateMPPICPackingSubModels
+
+Description
+    Blended acceleration model (BAM) for the particle contact forces in
+    dense particle/fluid flows, after
+
+        O'Rourke, P.J., Snider, D.M. (2014). A new blended acceleration
+        model for the particle contact forces induced by an interstitial
+        fluid in dense particle/fluid flows. Powder Technology 256, 39-51.
+
+    Each parcel's acceleration over the step is blended between its own
+    MP-PIC acceleration (drag, buoyant gravity, the contact stress of an
+    inner, stock packing model) and the mass-averaged acceleration of all
+    parcels of its cell, with a weight phi(theta) of the cell's particle
+    volume fraction only (0 dilute, 1 at close pack).  Closely packed
+    particles of different size or density then move together, as they do
+    in experiments, instead of passing through each other.  The blend adds
+    no viscosity or diffusion and conserves the particle momentum of every
+    cell.
+
+    What is from the paper (its abstract and introduction): the blend of
+    the own and the collective acceleration, phi of volume fraction alone,
+    drag, pressure gradient and contact stress implicitly differenced.
+    What is our reconstruction (the paper's formulas are not available to
+    us): the blending functions and their constants, the collective
+    acceleration as the mass average over the cell, both discretisations
+    below, and the verification problem A1 (see README and bam-model.md).
+
+    Schemes (the kernel is BAM::splitCorrection / BAM::implicitVelocity):
+    - split: after the linear track (implicit own drag), the damping
+      correction and the inner packing correction, each parcel has a
+      velocity increment dU_p (forces and corrections only: no wall
+      rebound, no injection velocity; recorded by BlendedMPPICParcel).
+      It is replaced by dU_p + phi (<dU>_m - dU_p) and the position moved
+      by dt times the same correction.  Gas coupling unchanged (the
+      correction has zero momentum in every cell).
+    - implicit: the drag is implicit inside the blended equation; the gas
+      momentum source of each cell is corrected by the change of the drag
+      impulse, so that momentum between the phases is conserved.
+
+    Averages are per cell (a parcel belongs to the cell that holds it), and
+    theta is the cell-binned volume fraction, independent of the cloud's
+    averagingMethod; so the sums are exact and need no communication.
+    phi = 0 everywhere gives the inner model's results exactly.
+
+    Needs the parcels of basicBlendedMPPICCloud (solver blendedMPPICFoam).
+    Writes the cell fields <cloud>:thetaBAM and <cloud>:phiBAM at write
+    times and logs, each step, the mass-weighted mean phi and the fraction
+    of parcels at phi = 1.
+
+Usage
+    In constant/kinematicCloudProperties, subModels:
+    \verbatim
+    packingModel    blendedAcceleration;
+
+    blendedAccelerationCoeffs
+    {
+        scheme          implicit;       // split | implicit
+
+        packingModel    explicit;       // inner contact-stress model:
+                                        // explicit | implicit
+        explicitCoeffs                  // its stock coefficients
+        {
+            particleStressModel
+            {
+                type        HarrisCrighton;
+                alphaPacked 0.65;       // close pack, also used by phi
+                pSolid      10.0;
+                beta        2.0;
+                eps         1.0e-7;
+            }
+            correctionLimitingMethod
+            {
+                type        absolute;
+                e           0.9;
+            }
+        }
+
+        blendingFunction
+        {
+            type        smoothStep;     // linear | smoothStep | power | table
+            theta1      0.35;
+            theta2      0.55;
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    BlendedAcceleration.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef BlendedAcceleration_H
+#define BlendedAcceleration_H
+
+#include "PackingModel.H"
+#include "BlendingFunction.H"
+#include "volFields.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace PackingModels
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class BlendedAcceleration Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class BlendedAcceleration
+:
+    public PackingModel<CloudType>
+{
+public:
+
+    //- Discretisation of the blended equation
+    enum class scheme
+    {
+        split,
+        implicit
+    };
+
+    static const Enum<scheme> schemeNames;
+
+
+private:
+
+    // Private data
+
+        //- The coefficients (blendedAccelerationCoeffs)
+        const dictionary coeffs_;
+
+        //- Scheme
+        const scheme scheme_;
+
+        //- The inner packing model (contact stress)
+        autoPtr<PackingModel<CloudType>> inner_;
+
+        //- phi(theta)
+        autoPtr<BlendingFunction> blending_;
+
+        //- Cell volume fraction used for phi
+        volScalarField theta_;
+
+        //- Blending weight of each cell
+        volScalarField phi_;
+
+
+    // Private Member Functions
+
+        //- Inner model's type after checking it
+        static word innerType(const dictionary& coeffs);
+
+        //- The scheme, with a clear error when missing or unknown
+        static scheme readScheme(const dictionary& coeffs);
+
+        //- The inner packing model
+        static autoPtr<PackingModel<CloudType>> newInner
+        (
+            const dictionary& coeffs,
+            CloudType& owner
+        );
+
+        //- Close pack of the inner model's particle stress model
+        static scalar alphaPacked(const dictionary& coeffs);
+
+        //- The coefficients dictionary, with a clear error when missing
+        static const dictionary& coeffsDict(const dictionary& dict);
+
+        //- Mass-weighted mean phi and fraction of parcels at phi = 1
+        void report(const labelUList& cellOf, const scalarUList& mass) const;
+
+        //- Log the momentum the blend adds to each cell (debug switch
+        //  blendedAcceleration, in DebugSwitches of system/controlDict)
+        void checkMomentum
+        (
+            const labelUList& cellOf,
+            const scalarUList& mass,
+            const UList<vector>& dU,
+            const UList<vector>& corr
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("blendedAcceleration");
+
+
+    // Constructors
+
+        //- Construct from the subModels dictionary and the cloud
+        BlendedAcceleration(const dictionary& dict, CloudType& owner);
+
+        //- Not available: MPPIC is transient only, nothing clones it
+        virtual autoPtr<PackingModel<CloudType>> clone() const;
+
+
+    //- Destructor
+    virtual ~BlendedAcceleration() = default;
+
+
+    // Member Functions
+
+        //- Compute the corrections of all parcels (store = true), after
+        //  the inner model has cached its fields; each parcel keeps its
+        //  correction in UCorrect until the correction pass
+        virtual void cacheFields(const bool store);
+
+        //- The correction computed in cacheFields
+        virtual vector velocityCorrection
+        (
+            typename CloudType::parcelType& p,
+            const scalar deltaT
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace PackingModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "BlendedAcceleration.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

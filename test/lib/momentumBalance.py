@@ -1,0 +1,37 @@
+#!/usr/bin/env python3
+"""Momentum exchanged by the blend in one step: compare two runs from the
+same state that differ only in phi,
+
+    momentumBalance.py <case phi=0> <case phi> <time>
+
+and print the change of the particle momentum sum n m U, the change of the
+gas source sum UTrans, their sum (zero when momentum between the phases is
+conserved), and the round-off bound N eps sum |n m U|."""
+import os
+import sys
+import numpy as np
+import foamio
+
+
+def totals(case, time):
+    d = os.path.join(case, time, "lagrangian", "kinematicCloud")
+    n = foamio.read_list(os.path.join(d, "nParticle"))
+    dia = foamio.read_list(os.path.join(d, "d"))
+    rho = foamio.read_list(os.path.join(d, "rho"))
+    U = foamio.read_list(os.path.join(d, "U"))
+    mU = (n*rho*np.pi/6*dia**3)[:, None]*U
+    UTrans = foamio.read_internal(os.path.join(case, time, "kinematicCloud:UTrans"))
+    UTrans = UTrans.reshape(-1, 3)
+    return mU.sum(0), UTrans.sum(0), abs(mU).sum(), len(n)
+
+
+a, b, time = sys.argv[1:4]
+pa, ga, sa, n = totals(a, time)
+pb, gb, sb, _ = totals(b, time)
+dp, dg = pb - pa, gb - ga
+bound = 4*n*np.finfo(float).eps*max(sa, sb)
+bal = abs(dp + dg).max()
+print("particle momentum change %s, gas source change %s kg m/s" % (dp, dg))
+print("sum %.3g kg m/s (round-off bound %.3g); blend moved %.3g kg m/s"
+      % (bal, bound, abs(dp).max()))
+sys.exit(0 if bal <= bound and abs(dp).max() > 100*bound else 1)
