@@ -11,7 +11,8 @@ coupled, dt, steps, write (every N steps), drag, gravity, packing (a
 preset name or 'file:<path>' with the packingModel entries), damping,
 isotropy, averaging, rho (particle density), seed, and per type i = 0, 1, ...:
 d<i> (diameter), n<i> (parcels), np<i> (nParticle), z<i> (zmin zmax of the
-region, m), with the parcels placed uniformly at random (seeded) in it.
+region, m), with the parcels placed uniformly at random (seeded) in it,
+U<i> (initial velocity "ux uy uz") and SOI<i> (injection time, s).
 Types differ by size only: one cloud has one rho0 in v1912.
 """
 import os
@@ -256,9 +257,9 @@ boundaryField
             massTotal       0;
             parcelBasisType fixed;
             nParticle       %(np)s;
-            SOI             0;
+            SOI             %(soi)s;
             positionsFile   "positions%(i)d";
-            U0              (0 0 0);
+            U0              (%(U)s);
             injectorID      %(i)d;
             sizeDistribution
             {
@@ -266,7 +267,8 @@ boundaryField
                 fixedValueDistribution { value %(d)s; }
             }
         }
-""" % dict(i=i, np=p.get("np%d" % i, "1"), d=p["d%d" % i]))
+""" % dict(i=i, np=p.get("np%d" % i, "1"), d=p["d%d" % i],
+           soi=p.get("SOI%d" % i, "0"), U=p.get("U%d" % i, "0 0 0")))
 
     forces = "        %s;\n" % p["drag"] if p["drag"] != "WenYuDrag" else \
         "        WenYuDrag { alphac alpha.air; }\n"

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BlendingFunction.H"
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -40,7 +41,7 @@ Foam::BlendingFunction::BlendingFunction
     if (!(alphaPacked_ > 0 && alphaPacked_ < 1))
     {
         FatalIOErrorInFunction(dict)
-            << "alphaPacked = " << alphaPacked_ << " (close pack, from the"
+            << setprecision(6) << "alphaPacked = " << alphaPacked_ << " (close pack, from the"
             << " packing model) must be in (0, 1)" << exit(FatalIOError);
     }
 }
@@ -60,7 +61,7 @@ Foam::scalar Foam::BlendingFunction::readInRange
     if (!dict_.found(key))
     {
         FatalIOErrorInFunction(dict_)
-            << "missing keyword '" << key << "' in " << dict_.name()
+            << setprecision(6) << "missing keyword '" << key << "' in " << dict_.name()
             << "; allowed range " << (lowerOpen ? "(" : "[") << lower << ", "
             << upper << (upperOpen ? ")" : "]") << exit(FatalIOError);
     }
@@ -74,7 +75,7 @@ Foam::scalar Foam::BlendingFunction::readInRange
     if (!ok)
     {
         FatalIOErrorInFunction(dict_)
-            << key << " = " << v << " is out of range: allowed "
+            << setprecision(6) << key << " = " << v << " is out of range: allowed "
             << (lowerOpen ? "(" : "[") << lower << ", " << upper
             << (upperOpen ? ")" : "]") << " (alphaPacked = "
             << alphaPacked_ << ")" << exit(FatalIOError);

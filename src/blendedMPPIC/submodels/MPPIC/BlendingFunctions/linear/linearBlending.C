@@ -17,6 +17,7 @@ License
 
 #include "linearBlending.H"
 #include "addToRunTimeSelectionTable.H"
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,7 +46,7 @@ Foam::BlendingFunctions::linear::linear
     if (theta1_ >= theta2_)
     {
         FatalIOErrorInFunction(dict)
-            << "theta1 = " << theta1_ << " must be below theta2 = " << theta2_
+            << setprecision(6) << "theta1 = " << theta1_ << " must be below theta2 = " << theta2_
             << ": allowed 0 <= theta1 < theta2 <= alphaPacked = "
             << alphaPacked << exit(FatalIOError);
     }

@@ -17,6 +17,7 @@ License
 
 #include "tableBlending.H"
 #include "addToRunTimeSelectionTable.H"
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -44,7 +45,7 @@ Foam::BlendingFunctions::table::table
     if (!dict.found("phi"))
     {
         FatalIOErrorInFunction(dict)
-            << "missing keyword 'phi' (a Function1 of theta with values in"
+            << setprecision(6) << "missing keyword 'phi' (a Function1 of theta with values in"
             << " [0, 1], not decreasing) in " << dict.name()
             << exit(FatalIOError);
     }
@@ -62,13 +63,13 @@ Foam::BlendingFunctions::table::table
         if (!(v >= 0 && v <= 1))
         {
             FatalIOErrorInFunction(dict)
-                << "phi(" << theta << ") = " << v << ": the values of phi"
+                << setprecision(6) << "phi(" << theta << ") = " << v << ": the values of phi"
                 << " must be in [0, 1]" << exit(FatalIOError);
         }
         if (v < prev - SMALL)
         {
             FatalIOErrorInFunction(dict)
-                << "phi is not monotone: phi(" << theta << ") = " << v
+                << setprecision(6) << "phi is not monotone: phi(" << theta << ") = " << v
                 << " < phi(" << scalar(i - 1)/n << ") = " << prev
                 << "; phi must not decrease with theta" << exit(FatalIOError);
         }

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BlendedAcceleration.H"
+#include "IOmanip.H"
 #include "blendedAccelerationKernel.H"
 #include "zeroGradientFvPatchFields.H"
 
@@ -46,7 +47,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::coeffsDict
     if (!dict.isDict(name))
     {
         FatalIOErrorInFunction(dict)
-            << "missing sub-dictionary '" << name << "' in " << dict.name()
+            << setprecision(6) << "missing sub-dictionary '" << name << "' in " << dict.name()
             << " (packingModel " << typeName << ")" << exit(FatalIOError);
     }
     return dict.subDict(name);
@@ -66,7 +67,7 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
     if (!coeffs.found("packingModel"))
     {
         FatalIOErrorInFunction(coeffs)
-            << "missing keyword 'packingModel' (the inner contact-stress"
+            << setprecision(6) << "missing keyword 'packingModel' (the inner contact-stress"
             << " model) in " << coeffs.name() << "; allowed " << allowed
             << exit(FatalIOError);
     }
@@ -74,7 +75,7 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
     if (!allowed.found(type))
     {
         FatalIOErrorInFunction(coeffs)
-            << "packingModel " << type << " in " << coeffs.name()
+            << setprecision(6) << "packingModel " << type << " in " << coeffs.name()
             << " is not an allowed inner packing model; allowed " << allowed
             << exit(FatalIOError);
     }
@@ -92,14 +93,14 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::readScheme
     if (!coeffs.found("scheme"))
     {
         FatalIOErrorInFunction(coeffs)
-            << "missing keyword 'scheme' in " << coeffs.name()
+            << setprecision(6) << "missing keyword 'scheme' in " << coeffs.name()
             << "; allowed " << schemeNames << exit(FatalIOError);
     }
     const word name(coeffs.get<word>("scheme"));
     if (!schemeNames.found(name))
     {
         FatalIOErrorInFunction(coeffs)
-            << "scheme " << name << " in " << coeffs.name()
+            << setprecision(6) << "scheme " << name << " in " << coeffs.name()
             << " is not a blended acceleration scheme; allowed "
             << schemeNames << exit(FatalIOError);
     }
@@ -140,9 +141,13 @@ Foam::scalar Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked
             return coeffs.get<scalar>("alphaPacked");
         }
         FatalIOErrorInFunction(coeffs)
-            << "missing keyword 'alphaPacked' (close pack, in (0, 1)): give"
-            << " it in " << name << ".particleStressModel"
-            << (type == "none" ? " or in " + coeffs.name() : string())
+            << setprecision(6) << "missing keyword 'alphaPacked' (close pack,"
+            << " in (0, 1)): give it in "
+            << (
+                   type == "none"
+                 ? coeffs.name() + " (inner packingModel none)"
+                 : coeffs.name() + "." + name + ".particleStressModel"
+               )
             << exit(FatalIOError);
     }
     return psm->get<scalar>("alphaPacked");
@@ -255,7 +260,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     if (!coeffs_.isDict("blendingFunction"))
     {
         FatalIOErrorInFunction(coeffs_)
-            << "missing sub-dictionary 'blendingFunction' in "
+            << setprecision(6) << "missing sub-dictionary 'blendingFunction' in "
             << coeffs_.name() << " (type linear | smoothStep | power | table)"
             << exit(FatalIOError);
     }
