@@ -43,6 +43,22 @@ void cellMassSum
     }
 }
 
+// Mass of each cell
+scalarList cellMass
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass
+)
+{
+    scalarList M(nCells, Zero);
+    forAll(cellOf, p)
+    {
+        M[cellOf[p]] += mass[p];
+    }
+    return M;
+}
+
 } // End anonymous namespace
 } // End namespace Foam
 
@@ -57,11 +73,7 @@ void Foam::BAM::splitCorrection
     UList<vector>& correction
 )
 {
-    scalarList M(nCells, Zero);
-    forAll(cellOf, p)
-    {
-        M[cellOf[p]] += mass[p];
-    }
+    const scalarList M(cellMass(nCells, cellOf, mass));
 
     List<vector> meanDU;
     cellMassSum(nCells, cellOf, mass, dU, meanDU);
@@ -93,11 +105,7 @@ void Foam::BAM::implicitVelocity
     UList<vector>& u1
 )
 {
-    scalarList M(nCells, Zero);
-    forAll(cellOf, p)
-    {
-        M[cellOf[p]] += mass[p];
-    }
+    const scalarList M(cellMass(nCells, cellOf, mass));
 
     // M*Abar*dt
     List<vector> MdUA;

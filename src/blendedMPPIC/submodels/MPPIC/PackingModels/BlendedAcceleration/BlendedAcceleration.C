@@ -155,6 +155,25 @@ Foam::scalar Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked
 
 
 template<class CloudType>
+Foam::IOobject
+Foam::PackingModels::BlendedAcceleration<CloudType>::outputIO
+(
+    const CloudType& owner,
+    const word& name
+)
+{
+    return IOobject
+    (
+        owner.name() + ":" + name,
+        owner.db().time().timeName(),
+        owner.mesh(),
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    );
+}
+
+
+template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::report
 (
     const labelUList& cellOf,
@@ -230,28 +249,14 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     blending_(),
     theta_
     (
-        IOobject
-        (
-            owner.name() + ":thetaBAM",
-            owner.db().time().timeName(),
-            owner.mesh(),
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
+        outputIO(owner, "thetaBAM"),
         owner.mesh(),
         dimensionedScalar(dimless, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
     phi_
     (
-        IOobject
-        (
-            owner.name() + ":phiBAM",
-            owner.db().time().timeName(),
-            owner.mesh(),
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
+        outputIO(owner, "phiBAM"),
         owner.mesh(),
         dimensionedScalar(dimless, Zero),
         zeroGradientFvPatchScalarField::typeName

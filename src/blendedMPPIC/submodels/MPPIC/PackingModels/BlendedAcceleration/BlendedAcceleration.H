@@ -189,6 +189,10 @@ private:
         //- The coefficients dictionary, with a clear error when missing
         static const dictionary& coeffsDict(const dictionary& dict);
 
+        //- The IOobject of the output field <cloud>:<name>, written at
+        //  write times
+        static IOobject outputIO(const CloudType& owner, const word& name);
+
         //- Mass-weighted mean phi and fraction of parcels at phi = 1
         void report(const labelUList& cellOf, const scalarUList& mass) const;
 
