@@ -13,6 +13,9 @@ isotropy, averaging, rho (particle density), seed, and per type i = 0, 1, ...:
 d<i> (diameter), n<i> (parcels), np<i> (nParticle), z<i> (zmin zmax of the
 region, m), with the parcels placed uniformly at random (seeded) in it,
 U<i> (initial velocity "ux uy uz") and SOI<i> (injection time, s).
+injections=<file> replaces the injection models by the file's entries,
+cloudFunctions=<file> gives the cloudFunctions entries, topInteraction the
+patch interaction of the top (rebound or escape).
 Types differ by size only: one cloud has one rho0 in v1912.
 """
 import os
@@ -25,6 +28,7 @@ DEFAULTS = dict(
     gravity="true", packing="stockExplicit", damping="none", isotropy="none",
     averaging="basic", rho="2500", seed="1", alphaPacked="0.65",
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
+    topInteraction="rebound",
 )
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -270,6 +274,15 @@ boundaryField
 """ % dict(i=i, np=p.get("np%d" % i, "1"), d=p["d%d" % i],
            soi=p.get("SOI%d" % i, "0"), U=p.get("U%d" % i, "0 0 0")))
 
+    if "injections" in p:
+        with open(p["injections"]) as f:
+            injections = [f.read()]
+    if "cloudFunctions" in p:
+        with open(p["cloudFunctions"]) as f:
+            cloud_functions = f.read()
+    else:
+        cloud_functions = ""
+
     forces = "        %s;\n" % p["drag"] if p["drag"] != "WenYuDrag" else \
         "        WenYuDrag { alphac alpha.air; }\n"
     if p["gravity"] == "true":
@@ -318,7 +331,7 @@ subModels
     {
         patches
         (
-            top    { type rebound; e 0.97; mu 0.09; }
+            top    { type %(topInteraction)s; e 0.97; mu 0.09; }
             bottom { type rebound; e 0.97; mu 0.09; }
             walls  { type rebound; e 0.97; mu 0.09; }
         );
@@ -335,8 +348,12 @@ subModels
 %(iso_coeffs)s
 }
 
-cloudFunctions {}
+cloudFunctions
+{
+%(cloud_functions)s
+}
 """ % dict(p, forces=forces, injections="".join(injections),
+           cloud_functions=cloud_functions,
            packing=packing_entries(p), damping=damping,
            damping_coeffs=damping_coeffs, iso=iso, iso_coeffs=iso_coeffs))
 

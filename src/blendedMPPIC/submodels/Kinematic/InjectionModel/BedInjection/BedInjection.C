@@ -1,0 +1,409 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | blendedMPPIC: blended acceleration model for
+   \\    /   O peration     | OpenFOAM's MP-PIC
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of blendedMPPIC, an extension of OpenFOAM (ESI v1912).
+
+    blendedMPPIC is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "BedInjection.H"
+#include "mathematicalConstants.H"
+#include "boundBox.H"
+#include "Random.H"
+#include "IOmanip.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::dictionary Foam::BedInjection<CloudType>::withDefaults
+(
+    const dictionary& dict
+)
+{
+    // The base class reads these; for a bed at t = 0 with each type's own
+    // nParticle (setNumberOfParticles) they mean nothing ('mass' keeps the
+    // base class from announcing a fixed nParticle)
+    dictionary d(dict);
+    d.add("SOI", scalar(0), false);
+    d.add("massTotal", scalar(0), false);
+    d.add("parcelBasisType", word("mass"), false);
+    return d;
+}
+
+
+template<class CloudType>
+void Foam::BedInjection<CloudType>::readTypes()
+{
+    const dictionary& coeffs = this->coeffDict();
+
+    if (!coeffs.isDict("types"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "missing sub-dictionary 'types' (one sub-dictionary per"
+            << " particle type with typeId, d, rho, fraction, nParticle) in "
+            << coeffs.name() << exit(FatalIOError);
+    }
+    const dictionary& typesDict = coeffs.subDict("types");
+
+    // positive <key> of type <t>, with the range in the message
+    auto positive = [](const dictionary& t, const word& key, const scalar upper)
+    {
+        if (!t.found(key))
+        {
+            FatalIOErrorInFunction(t)
+                << "missing keyword '" << key << "' in " << t.name()
+                << exit(FatalIOError);
+        }
+        const scalar v = t.get<scalar>(key);
+        if (!(v > 0 && v <= upper))
+        {
+            FatalIOErrorInFunction(t)
+                << setprecision(6) << key << " = " << v << " in " << t.name()
+                << " is out of range: allowed (0, " << upper << "]"
+                << exit(FatalIOError);
+        }
+        return v;
+    };
+
+    DynamicList<particleType> types;
+    scalar sumFraction = 0;
+    for (const entry& e : typesDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(typesDict)
+                << "entry '" << e.keyword() << "' in " << typesDict.name()
+                << " is not a particle-type dictionary" << exit(FatalIOError);
+        }
+        const dictionary& t = e.dict();
+
+        particleType pt;
+        pt.name = e.keyword();
+        if (!t.found("typeId"))
+        {
+            FatalIOErrorInFunction(t)
+                << "missing keyword 'typeId' (a label >= 0) in " << t.name()
+                << exit(FatalIOError);
+        }
+        pt.typeId = t.get<label>("typeId");
+        if (pt.typeId < 0)
+        {
+            FatalIOErrorInFunction(t)
+                << "typeId = " << pt.typeId << " in " << t.name()
+                << " must be >= 0" << exit(FatalIOError);
+        }
+        for (const particleType& other : types)
+        {
+            if (other.typeId == pt.typeId)
+            {
+                FatalIOErrorInFunction(t)
+                    << "typeId " << pt.typeId << " of " << pt.name
+                    << " is also the typeId of " << other.name
+                    << "; each type needs its own" << exit(FatalIOError);
+            }
+        }
+        pt.d = positive(t, "d", 1);
+        pt.rho = positive(t, "rho", 1e5);
+        pt.fraction = positive(t, "fraction", 1);
+        pt.nParticle = positive(t, "nParticle", 1e12);
+        sumFraction += pt.fraction;
+        types.append(pt);
+    }
+
+    if (types.empty())
+    {
+        FatalIOErrorInFunction(typesDict)
+            << "no particle type in " << typesDict.name()
+            << exit(FatalIOError);
+    }
+    if (mag(sumFraction - 1) > 1e-6)
+    {
+        FatalIOErrorInFunction(typesDict)
+            << setprecision(6) << "the fractions in " << typesDict.name()
+            << " add up to " << sumFraction << ": they must add up to 1"
+            << exit(FatalIOError);
+    }
+
+    types_.transfer(types);
+}
+
+
+template<class CloudType>
+void Foam::BedInjection<CloudType>::generate()
+{
+    const dictionary& coeffs = this->coeffDict();
+
+    if (!coeffs.found("box"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "missing keyword 'box' (min and max corners, e.g."
+            << " (0 0 0) (0.1 0.01 0.2)) in " << coeffs.name()
+            << exit(FatalIOError);
+    }
+    const boundBox box(coeffs.lookup("box"));
+    const boundBox& mesh = this->owner().mesh().bounds();
+    const vector span = box.span();
+    const scalar tol = 1e-9*mag(mesh.span());
+    if (cmptMin(span) <= 0)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "box " << box << " in " << coeffs.name()
+            << " is empty: min must be below max in x, y and z"
+            << exit(FatalIOError);
+    }
+    if
+    (
+        cmptMin(box.min() - mesh.min()) < -tol
+     || cmptMax(box.max() - mesh.max()) > tol
+    )
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "box " << box << " in " << coeffs.name()
+            << " is not inside the mesh " << mesh << exit(FatalIOError);
+    }
+
+    if (!coeffs.found("alpha"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "missing keyword 'alpha' (particle volume fraction of the"
+            << " bed, (0, 0.9]) in " << coeffs.name() << exit(FatalIOError);
+    }
+    const scalar alpha = coeffs.get<scalar>("alpha");
+    if (!(alpha > 0 && alpha <= 0.9))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << setprecision(6) << "alpha = " << alpha << " in "
+            << coeffs.name() << " is out of range: allowed (0, 0.9]"
+            << exit(FatalIOError);
+    }
+
+    const word arrangement(coeffs.lookupOrDefault<word>("arrangement", "mixed"));
+    labelList order(identity(types_.size()));
+    if (arrangement == "layered")
+    {
+        if (!coeffs.found("layers"))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "missing keyword 'layers' (the type names from bottom to"
+                << " top) for arrangement layered in " << coeffs.name()
+                << exit(FatalIOError);
+        }
+        const wordList layers(coeffs.get<wordList>("layers"));
+        wordList names(types_.size());
+        forAll(types_, k)
+        {
+            names[k] = types_[k].name;
+        }
+        bool ok = layers.size() == names.size();
+        for (label i = 0; ok && i < layers.size(); ++i)
+        {
+            order[i] = names.find(layers[i]);
+            ok = order[i] >= 0 && layers.find(layers[i]) == i;
+        }
+        if (!ok)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "layers " << layers << " in " << coeffs.name()
+                << " must name each type of " << names
+                << " exactly once, from bottom to top" << exit(FatalIOError);
+        }
+    }
+    else if (arrangement != "mixed")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "arrangement " << arrangement << " in " << coeffs.name()
+            << " is unknown: allowed mixed, layered" << exit(FatalIOError);
+    }
+
+    const label seed = coeffs.lookupOrDefault<label>("seed", 1);
+    Random rnd(seed);
+
+    DynamicList<point> positions;
+    DynamicList<label> typeOf;
+    scalar z0 = box.min().z();
+    for (const label k : order)
+    {
+        const particleType& t = types_[k];
+        const scalar Vparcel =
+            t.nParticle*constant::mathematical::pi/6*pow3(t.d);
+        const label n(std::round(t.fraction*alpha*box.volume()/Vparcel));
+
+        // layered: a slab of the box in proportion to the type's share
+        point lo = box.min(), hi = box.max();
+        if (arrangement == "layered")
+        {
+            lo.z() = z0;
+            hi.z() = z0 + t.fraction*span.z();
+            z0 = hi.z();
+        }
+        for (label i = 0; i < n; ++i)
+        {
+            positions.append(lo + cmptMultiply(rnd.sample01<vector>(), hi - lo));
+            typeOf.append(k);
+        }
+        Info<< "    " << t.name << ": typeId " << t.typeId << ", "
+            << n << " parcels of " << t.nParticle << " particles, d = "
+            << t.d << " m, rho = " << t.rho << " kg/m3" << endl;
+    }
+
+    positions_.transfer(positions);
+    typeOf_.transfer(typeOf);
+
+    scalar V = 0;
+    forAll(typeOf_, i)
+    {
+        const particleType& t = types_[typeOf_[i]];
+        V += t.nParticle*constant::mathematical::pi/6*pow3(t.d);
+    }
+    this->volumeTotal_ = V;
+
+    Info<< "    " << arrangement << " bed of " << positions_.size()
+        << " parcels in " << box << ", particle volume fraction "
+        << V/box.volume() << " (target " << alpha << ")" << endl;
+}
+
+
+// * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+template<class CloudType>
+Foam::scalar Foam::BedInjection<CloudType>::setNumberOfParticles
+(
+    const label,
+    const scalar,
+    const scalar,
+    const scalar
+)
+{
+    return types_[current_].nParticle;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::BedInjection<CloudType>::BedInjection
+(
+    const dictionary& dict,
+    CloudType& owner,
+    const word& modelName
+)
+:
+    InjectionModel<CloudType>(withDefaults(dict), owner, modelName, typeName),
+    types_(),
+    U0_(this->coeffDict().template lookupOrDefault<vector>("U0", Zero)),
+    positions_(),
+    typeOf_(),
+    current_(0)
+{
+    readTypes();
+    generate();
+    updateMesh();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::BedInjection<CloudType>::updateMesh()
+{
+    cells_.setSize(positions_.size());
+    tetFaces_.setSize(positions_.size());
+    tetPts_.setSize(positions_.size());
+
+    // Every processor holds all positions; the one that owns the cell
+    // injects (cell -1 elsewhere)
+    forAll(positions_, i)
+    {
+        this->findCellAtPosition
+        (
+            cells_[i],
+            tetFaces_[i],
+            tetPts_[i],
+            positions_[i],
+            true
+        );
+    }
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::BedInjection<CloudType>::timeEnd() const
+{
+    // Instantaneous, with a finite interval as ManualInjection
+    return ROOTVSMALL;
+}
+
+
+template<class CloudType>
+Foam::label Foam::BedInjection<CloudType>::parcelsToInject
+(
+    const scalar time0,
+    const scalar time1
+)
+{
+    return (0 >= time0 && 0 < time1) ? positions_.size() : 0;
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::BedInjection<CloudType>::volumeToInject
+(
+    const scalar time0,
+    const scalar time1
+)
+{
+    return (0 >= time0 && 0 < time1) ? this->volumeTotal_ : 0;
+}
+
+
+template<class CloudType>
+void Foam::BedInjection<CloudType>::setPositionAndCell
+(
+    const label parcelI,
+    const label,
+    const scalar,
+    vector& position,
+    label& cellOwner,
+    label& tetFacei,
+    label& tetPti
+)
+{
+    position = positions_[parcelI];
+    cellOwner = cells_[parcelI];
+    tetFacei = tetFaces_[parcelI];
+    tetPti = tetPts_[parcelI];
+}
+
+
+template<class CloudType>
+void Foam::BedInjection<CloudType>::setProperties
+(
+    const label parcelI,
+    const label,
+    const scalar,
+    typename CloudType::parcelType& parcel
+)
+{
+    current_ = typeOf_[parcelI];
+    const particleType& t = types_[current_];
+
+    parcel.U() = U0_;
+    parcel.d() = t.d;
+    parcel.rho() = t.rho;
+
+    // InjectionModel::inject gives every parcel injectorID_ as its typeId
+    // after this call: make it this parcel's type
+    this->injectorID_ = t.typeId;
+}
+
+
+// ************************************************************************* //
