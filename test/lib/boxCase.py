@@ -28,7 +28,7 @@ DEFAULTS = dict(
     gravity="true", packing="stockExplicit", damping="none", isotropy="none",
     averaging="basic", rho="2500", seed="1", alphaPacked="0.65",
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
-    topInteraction="rebound",
+    topInteraction="rebound", e="0.97",
 )
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -331,9 +331,9 @@ subModels
     {
         patches
         (
-            top    { type %(topInteraction)s; e 0.97; mu 0.09; }
-            bottom { type rebound; e 0.97; mu 0.09; }
-            walls  { type rebound; e 0.97; mu 0.09; }
+            top    { type %(topInteraction)s; e %(e)s; mu 0.09; }
+            bottom { type rebound; e %(e)s; mu 0.09; }
+            walls  { type rebound; e %(e)s; mu 0.09; }
         );
     }
     heatTransferModel none;
