@@ -16,18 +16,13 @@ import foamio
 
 
 def type_means(case, time):
-    d = os.path.join(case, time, "lagrangian", "kinematicCloud")
-    t = foamio.read_list(os.path.join(d, "typeId")).astype(int)
-    n = foamio.read_list(os.path.join(d, "nParticle"))
-    dia = foamio.read_list(os.path.join(d, "d"))
-    rho = foamio.read_list(os.path.join(d, "rho"))
-    U = foamio.read_list(os.path.join(d, "U"))
-    m = n*rho*np.pi/6*dia**3
+    c = foamio.read_cloud(case, time)
+    t, m = c["typeId"], c["mass"]
     out = []
     for k in (0, 1):
         s = t == k
-        out.append(dict(w=m[s].sum(), v=(m[s]*U[s, 2]).sum()/m[s].sum(),
-                        d=dia[s][0], rho=rho[s][0]))
+        out.append(dict(w=m[s].sum(), v=(m[s]*c["U"][s, 2]).sum()/m[s].sum(),
+                        d=c["d"][s][0], rho=c["rho"][s][0]))
     M = out[0]["w"] + out[1]["w"]
     for o in out:
         o["w"] /= M

@@ -13,13 +13,10 @@ import foamio
 
 
 def load(case, time):
-    d = os.path.join(case, time, "lagrangian", "kinematicCloud")
-    key = foamio.read_list(os.path.join(d, "origProcId"))*10**9 + \
-        foamio.read_list(os.path.join(d, "origId"))
+    c = foamio.read_cloud(case, time, ("origProcId", "origId", "U", "positions"))
+    key = c["origProcId"]*10**9 + c["origId"]
     order = np.argsort(key)
-    U = foamio.read_list(os.path.join(d, "U"))[order]
-    x = foamio.read_list(os.path.join(d, "positions"))[order]
-    return key[order], U, x
+    return key[order], c["U"][order], c["positions"][order]
 
 
 a, b, time, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])

@@ -2,6 +2,7 @@
 fields) into numpy arrays.  Only what the tests and post-processing need:
 uniform or nonuniform List<scalar>, List<vector>, List<label>."""
 
+import os
 import re
 import numpy as np
 
@@ -72,3 +73,16 @@ def read_internal(path, ncells=None):
         return np.tile(val, (ncells, 1)) if val.ndim else np.full(ncells, float(val))
     rest = re.sub(r"^List<\w+>\s*", "", rest)
     return _parse_list(rest)
+
+
+def read_cloud(case, time, fields=("typeId", "nParticle", "d", "rho", "U"),
+               cloud="kinematicCloud"):
+    """Parcel fields of a cloud at one time as a dict of arrays; typeId as
+    int, and 'mass' (nParticle rho pi/6 d^3) when those fields are read."""
+    d = os.path.join(case, time, "lagrangian", cloud)
+    out = {f: read_list(os.path.join(d, f)) for f in fields}
+    if "typeId" in out:
+        out["typeId"] = out["typeId"].astype(int)
+    if all(k in out for k in ("nParticle", "rho", "d")):
+        out["mass"] = out["nParticle"]*out["rho"]*np.pi/6*out["d"]**3
+    return out

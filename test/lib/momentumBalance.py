@@ -14,15 +14,11 @@ import foamio
 
 
 def totals(case, time):
-    d = os.path.join(case, time, "lagrangian", "kinematicCloud")
-    n = foamio.read_list(os.path.join(d, "nParticle"))
-    dia = foamio.read_list(os.path.join(d, "d"))
-    rho = foamio.read_list(os.path.join(d, "rho"))
-    U = foamio.read_list(os.path.join(d, "U"))
-    mU = (n*rho*np.pi/6*dia**3)[:, None]*U
+    c = foamio.read_cloud(case, time)
+    mU = c["mass"][:, None]*c["U"]
     UTrans = foamio.read_internal(os.path.join(case, time, "kinematicCloud:UTrans"))
     UTrans = UTrans.reshape(-1, 3)
-    return mU.sum(0), UTrans.sum(0), abs(mU).sum(), len(n)
+    return mU.sum(0), UTrans.sum(0), abs(mU).sum(), len(mU)
 
 
 a, b, time = sys.argv[1:4]

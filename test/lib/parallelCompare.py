@@ -15,13 +15,8 @@ import foamio
 
 
 def types(case, time):
-    d = os.path.join(case, time, "lagrangian", "kinematicCloud")
-    t = foamio.read_list(os.path.join(d, "typeId")).astype(int)
-    n = foamio.read_list(os.path.join(d, "nParticle"))
-    dia = foamio.read_list(os.path.join(d, "d"))
-    rho = foamio.read_list(os.path.join(d, "rho"))
-    U = foamio.read_list(os.path.join(d, "U"))
-    m = n*rho*np.pi/6*dia**3
+    c = foamio.read_cloud(case, time)
+    t, m, U = c["typeId"], c["mass"], c["U"]
     out = {}
     for k in sorted(set(t)):
         s = t == k

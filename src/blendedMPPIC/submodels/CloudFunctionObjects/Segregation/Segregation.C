@@ -18,36 +18,9 @@ License
 #include "Segregation.H"
 #include "zeroGradientFvPatchFields.H"
 #include "IOmanip.H"
+#include "readInRange.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class CloudType>
-Foam::scalar Foam::Segregation<CloudType>::readInRange
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const scalar lower,
-    const scalar upper,
-    const bool lowerOpen,
-    const bool upperOpen
-) const
-{
-    const scalar v = dict.lookupOrDefault<scalar>(key, deflt);
-    const bool ok =
-        (lowerOpen ? v > lower : v >= lower)
-     && (upperOpen ? v < upper : v <= upper);
-    if (!ok)
-    {
-        FatalIOErrorInFunction(dict)
-            << setprecision(6) << key << " = " << v << " in " << dict.name()
-            << " is out of range: allowed " << (lowerOpen ? "(" : "[")
-            << lower << ", " << upper << (upperOpen ? ")" : "]")
-            << exit(FatalIOError);
-    }
-    return v;
-}
-
 
 template<class CloudType>
 Foam::label Foam::Segregation<CloudType>::readJetsam(const dictionary& dict)
@@ -381,23 +354,23 @@ Foam::Segregation<CloudType>::Segregation
     jetsam_(readJetsam(this->coeffDict())),
     interval_
     (
-        label(readInRange(this->coeffDict(), "interval", 1, 1, labelMax, false, false))
+        label(readInRange(this->coeffDict(), "interval", 1, {1, 1e9, false, false}))
     ),
     nLayers_
     (
-        label(readInRange(this->coeffDict(), "nLayers", 10, 1, 10000, false, false))
+        label(readInRange(this->coeffDict(), "nLayers", 10, {1, 10000, false, false}))
     ),
     upperFraction_
     (
-        readInRange(this->coeffDict(), "upperFraction", 0.5, 0, 1, true, true)
+        readInRange(this->coeffDict(), "upperFraction", 0.5, {0, 1, true, true})
     ),
     bedFraction_
     (
-        readInRange(this->coeffDict(), "bedFraction", 0.99, 0, 1, true, false)
+        readInRange(this->coeffDict(), "bedFraction", 0.99, {0, 1, true, false})
     ),
     window_
     (
-        readInRange(this->coeffDict(), "window", 0, 0, GREAT, false, false)
+        readInRange(this->coeffDict(), "window", 0, {0, 1e9, false, false})
     ),
     step_(0)
 {}

@@ -131,18 +131,6 @@ class Segregation
 
     // Private Member Functions
 
-        //- Read a scalar keyword and check it lies in [lower, upper]
-        scalar readInRange
-        (
-            const dictionary& dict,
-            const word& key,
-            const scalar deflt,
-            const scalar lower,
-            const scalar upper,
-            const bool lowerOpen,
-            const bool upperOpen
-        ) const;
-
         //- The jetsam typeId, with a clear error when missing
         static label readJetsam(const dictionary& dict);
 

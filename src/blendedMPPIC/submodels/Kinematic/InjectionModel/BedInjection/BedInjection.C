@@ -20,6 +20,7 @@ License
 #include "boundBox.H"
 #include "Random.H"
 #include "IOmanip.H"
+#include "readInRange.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -53,26 +54,6 @@ void Foam::BedInjection<CloudType>::readTypes()
             << coeffs.name() << exit(FatalIOError);
     }
     const dictionary& typesDict = coeffs.subDict("types");
-
-    // positive <key> of type <t>, with the range in the message
-    auto positive = [](const dictionary& t, const word& key, const scalar upper)
-    {
-        if (!t.found(key))
-        {
-            FatalIOErrorInFunction(t)
-                << "missing keyword '" << key << "' in " << t.name()
-                << exit(FatalIOError);
-        }
-        const scalar v = t.get<scalar>(key);
-        if (!(v > 0 && v <= upper))
-        {
-            FatalIOErrorInFunction(t)
-                << setprecision(6) << key << " = " << v << " in " << t.name()
-                << " is out of range: allowed (0, " << upper << "]"
-                << exit(FatalIOError);
-        }
-        return v;
-    };
 
     DynamicList<particleType> types;
     scalar sumFraction = 0;
@@ -111,10 +92,10 @@ void Foam::BedInjection<CloudType>::readTypes()
                     << "; each type needs its own" << exit(FatalIOError);
             }
         }
-        pt.d = positive(t, "d", 1);
-        pt.rho = positive(t, "rho", 1e5);
-        pt.fraction = positive(t, "fraction", 1);
-        pt.nParticle = positive(t, "nParticle", 1e12);
+        pt.d = readInRange(t, "d", {0, 1, true, false});
+        pt.rho = readInRange(t, "rho", {0, 1e5, true, false});
+        pt.fraction = readInRange(t, "fraction", {0, 1, true, false});
+        pt.nParticle = readInRange(t, "nParticle", {0, 1e12, true, false});
         sumFraction += pt.fraction;
         types.append(pt);
     }
@@ -171,20 +152,12 @@ void Foam::BedInjection<CloudType>::generate()
             << " is not inside the mesh " << mesh << exit(FatalIOError);
     }
 
-    if (!coeffs.found("alpha"))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "missing keyword 'alpha' (particle volume fraction of the"
-            << " bed, (0, 0.9]) in " << coeffs.name() << exit(FatalIOError);
-    }
-    const scalar alpha = coeffs.get<scalar>("alpha");
-    if (!(alpha > 0 && alpha <= 0.9))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << setprecision(6) << "alpha = " << alpha << " in "
-            << coeffs.name() << " is out of range: allowed (0, 0.9]"
-            << exit(FatalIOError);
-    }
+    const scalar alpha =
+        readInRange
+        (
+            coeffs, "alpha", {0, 0.9, true, false},
+            "(particle volume fraction of the bed)"
+        );
 
     const word arrangement(coeffs.lookupOrDefault<word>("arrangement", "mixed"));
     labelList order(identity(types_.size()));

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BlendingFunction.H"
+#include "readInRange.H"
 #include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -58,30 +59,13 @@ Foam::scalar Foam::BlendingFunction::readInRange
     const bool upperOpen
 ) const
 {
-    if (!dict_.found(key))
-    {
-        FatalIOErrorInFunction(dict_)
-            << setprecision(6) << "missing keyword '" << key << "' in " << dict_.name()
-            << "; allowed range " << (lowerOpen ? "(" : "[") << lower << ", "
-            << upper << (upperOpen ? ")" : "]") << exit(FatalIOError);
-    }
-
-    const scalar v = dict_.get<scalar>(key);
-
-    const bool ok =
-        (lowerOpen ? v > lower : v >= lower)
-     && (upperOpen ? v < upper : v <= upper);
-
-    if (!ok)
-    {
-        FatalIOErrorInFunction(dict_)
-            << setprecision(6) << key << " = " << v << " is out of range: allowed "
-            << (lowerOpen ? "(" : "[") << lower << ", " << upper
-            << (upperOpen ? ")" : "]") << " (alphaPacked = "
-            << alphaPacked_ << ")" << exit(FatalIOError);
-    }
-
-    return v;
+    return Foam::readInRange
+    (
+        dict_,
+        key,
+        scalarRange{lower, upper, lowerOpen, upperOpen},
+        "(alphaPacked = " + Foam::name(alphaPacked_) + ")"
+    );
 }
 
 

@@ -1,0 +1,95 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | blendedMPPIC: blended acceleration model for
+   \\    /   O peration     | OpenFOAM's MP-PIC
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of blendedMPPIC, an extension of OpenFOAM (ESI v1912).
+
+    blendedMPPIC is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version. See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "readInRange.H"
+#include "IOmanip.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::Ostream& Foam::operator<<(Ostream& os, const scalarRange& r)
+{
+    os  << (r.lowerOpen ? "(" : "[") << r.lower << ", " << r.upper
+        << (r.upperOpen ? ")" : "]");
+    return os;
+}
+
+
+namespace Foam
+{
+namespace
+{
+
+scalar checked
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar v,
+    const scalarRange& range,
+    const string& note
+)
+{
+    if (!range.contains(v))
+    {
+        FatalIOErrorInFunction(dict)
+            << setprecision(6) << key << " = " << v << " in " << dict.name()
+            << " is out of range: allowed " << range
+            << (note.empty() ? "" : " ") << note.c_str()
+            << exit(FatalIOError);
+    }
+    return v;
+}
+
+} // End anonymous namespace
+} // End namespace Foam
+
+
+Foam::scalar Foam::readInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalarRange& range,
+    const string& note
+)
+{
+    if (!dict.found(key))
+    {
+        FatalIOErrorInFunction(dict)
+            << setprecision(6) << "missing keyword '" << key << "' in "
+            << dict.name() << "; allowed range " << range
+            << (note.empty() ? "" : " ") << note.c_str()
+            << exit(FatalIOError);
+    }
+    return checked(dict, key, dict.get<scalar>(key), range, note);
+}
+
+
+Foam::scalar Foam::readInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalarRange& range
+)
+{
+    return checked
+    (
+        dict, key, dict.lookupOrDefault<scalar>(key, deflt), range, string()
+    );
+}
+
+
+// ************************************************************************* //
