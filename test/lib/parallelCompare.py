@@ -6,7 +6,7 @@
 Per particle type: parcel count and mass must be identical (mass to the
 round-off of a reordered sum, N eps), the mass-weighted mean velocity
 within tolU of the largest mean speed; the cell volume fraction field
-(<cloud>:thetaBAM) within tolTheta.  Prints the numbers; exit status 1 when
+(<cloud>:thetaBAM, or 1 - alpha.air without BAM) within tolTheta.  Prints the numbers; exit status 1 when
 a check fails."""
 import os
 import sys
@@ -38,7 +38,13 @@ for k in sorted(a):
     ok &= okk
     print("type %d: parcels %d / %d, mass %.17g / %.17g kg, mean U (%.6g %.6g %.6g) / (%.6g %.6g %.6g), |dU|/max|U| %.3g%s"
           % (k, na, nb, ma, mb, *ua, *ub, dU, "" if okk else "  FAIL"))
-th = [foamio.read_internal(os.path.join(c, time, "kinematicCloud:thetaBAM")) for c in (s, p)]
+def theta(c):
+    f = os.path.join(c, time, "kinematicCloud:thetaBAM")
+    if os.path.exists(f):
+        return foamio.read_internal(f)
+    # stock packing: the gas volume fraction is 1 - theta (limited by alphaMax)
+    return 1 - foamio.read_internal(os.path.join(c, time, "alpha.air"))
+th = [theta(c) for c in (s, p)]
 dT = np.abs(th[0] - th[1]).max()
 ok &= dT <= tolT
 print("volume fraction: max |theta_serial - theta_parallel| = %.3g (tolerance %g), max theta %.3f"

@@ -331,16 +331,23 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     scalarField& theta = theta_.primitiveFieldRef();
     theta = Zero;
 
-    // The increment of each parcel over the step: forces (linear track),
-    // damping correction (still in UCorrect after the damping passes),
-    // contact stress (the inner model, with the averages of this pass)
+    // The increment of each parcel over the step that is blended: forces
+    // (linear track) and damping correction (still in UCorrect after the
+    // damping passes).  The inner model's contact correction (with the
+    // averages of this pass) is applied to each parcel as that model made
+    // it: it carries the sub-cell structure that keeps a bed from
+    // over-packing (the implicit model's normal flux blended with the
+    // position in the cell), which a cell average destroys; the implicit
+    // model's correction is the same for all particles at a location
+    // already.  (Blending it as well let a packed bed over-pack to
+    // theta = 1.4 and fail within 500 steps, see README.)
     label i = 0;
     for (parcelType& p : cloud)
     {
         cellOf[i] = p.cell();
         mass[i] = p.nParticle()*p.mass();
         inner[i] = inner_->velocityCorrection(p, dt);
-        dU[i] = p.dUForce() + inner[i];
+        dU[i] = p.dUForce();
         if (damping)
         {
             dU[i] += p.UCorrect();
@@ -363,15 +370,15 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     }
     else
     {
-        // The stock result U1 = U + inner written as an Euler implicit
-        // step u1 = (u0 + dUA)/(1 + DDt) with the recorded DDt: the
-        // correction is then exactly zero where phi = 0
+        // The stock velocity U1 before the contact correction written as
+        // an Euler implicit step u1 = (u0 + dUA)/(1 + DDt) with the
+        // recorded DDt: the correction is then exactly zero where phi = 0
         scalarList DDt(n);
         List<vector> u0(n), dUA(n), u1(n);
         i = 0;
         for (const parcelType& p : cloud)
         {
-            const vector U1 = p.U() + inner[i];
+            const vector U1 = p.U();
             DDt[i] = p.DDt();
             u0[i] = U1 - dU[i];
             dUA[i] = dU[i] + DDt[i]*U1;

@@ -27,11 +27,15 @@ Description
         model for the particle contact forces induced by an interstitial
         fluid in dense particle/fluid flows. Powder Technology 256, 39-51.
 
-    Each parcel's acceleration over the step is blended between its own
-    MP-PIC acceleration (drag, buoyant gravity, the contact stress of an
-    inner, stock packing model) and the mass-averaged acceleration of all
-    parcels of its cell, with a weight phi(theta) of the cell's particle
-    volume fraction only (0 dilute, 1 at close pack).  Closely packed
+    Each parcel's acceleration over the step from the forces (drag,
+    buoyant gravity) and the damping model is blended between its own and
+    the mass-averaged one of all parcels of its cell, with a weight
+    phi(theta) of the cell's particle volume fraction only (0 dilute, 1 at
+    close pack).  The contact stress of an inner, stock packing model is
+    applied to each parcel as that model makes it: its correction carries
+    the sub-cell structure that keeps a bed from over-packing, and the
+    implicit model's is the same for all particles at a location already
+    (blending it too let a packed bed over-pack to theta = 1.4).  Closely packed
     particles of different size or density then move together, as they do
     in experiments, instead of passing through each other.  The blend adds
     no viscosity or diffusion and conserves the particle momentum of every
@@ -46,10 +50,10 @@ Description
     below, and the verification problem A1 (see README and bam-model.md).
 
     Schemes (the kernel is BAM::splitCorrection / BAM::implicitVelocity):
-    - split: after the linear track (implicit own drag), the damping
-      correction and the inner packing correction, each parcel has a
-      velocity increment dU_p (forces and corrections only: no wall
-      rebound, no injection velocity; recorded by BlendedMPPICParcel).
+    - split: after the linear track (implicit own drag) and the damping
+      correction, each parcel has a velocity increment dU_p (forces and
+      damping only: no wall rebound, no injection velocity; recorded by
+      BlendedMPPICParcel).
       It is replaced by dU_p + phi (<dU>_m - dU_p) and the position moved
       by dt times the same correction.  Gas coupling unchanged (the
       correction has zero momentum in every cell).
