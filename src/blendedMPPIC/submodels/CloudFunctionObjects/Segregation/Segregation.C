@@ -47,6 +47,26 @@ template<class CloudType>
 void Foam::Segregation<CloudType>::makeFields(const label n)
 {
     const fvMesh& mesh = this->owner().mesh();
+
+    // alpha.<cloud>.<typeId>, written by write()
+    auto newField = [&](const word& prefix, const label k)
+    {
+        return new volScalarField
+        (
+            IOobject
+            (
+                prefix + "." + this->owner().name() + "." + Foam::name(k),
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        );
+    };
+
     const label n0 = alpha_.size();
     alpha_.setSize(n);
     if (window_ > 0)
@@ -55,45 +75,10 @@ void Foam::Segregation<CloudType>::makeFields(const label n)
     }
     for (label k = n0; k < n; ++k)
     {
-        const word name("alpha." + this->owner().name() + "." + Foam::name(k));
-        alpha_.set
-        (
-            k,
-            new volScalarField
-            (
-                IOobject
-                (
-                    name,
-                    mesh.time().timeName(),
-                    mesh,
-                    IOobject::NO_READ,
-                    IOobject::NO_WRITE
-                ),
-                mesh,
-                dimensionedScalar(dimless, Zero),
-                zeroGradientFvPatchScalarField::typeName
-            )
-        );
+        alpha_.set(k, newField("alpha", k));
         if (window_ > 0)
         {
-            alphaMean_.set
-            (
-                k,
-                new volScalarField
-                (
-                    IOobject
-                    (
-                        "alphaMean." + this->owner().name() + "." + Foam::name(k),
-                        mesh.time().timeName(),
-                        mesh,
-                        IOobject::NO_READ,
-                        IOobject::NO_WRITE
-                    ),
-                    mesh,
-                    dimensionedScalar(dimless, Zero),
-                    zeroGradientFvPatchScalarField::typeName
-                )
-            );
+            alphaMean_.set(k, newField("alphaMean", k));
         }
     }
 }
