@@ -44,6 +44,20 @@ Foam::label Foam::Segregation<CloudType>::readJetsam(const dictionary& dict)
 
 
 template<class CloudType>
+Foam::label Foam::Segregation<CloudType>::nTypes() const
+{
+    // Types that were there at the start stay when all their parcels are
+    // gone
+    label n = max(count0_.size(), alpha_.size());
+    for (const auto& p : this->owner())
+    {
+        n = max(n, p.typeId() + 1);
+    }
+    return returnReduce(n, maxOp<label>());
+}
+
+
+template<class CloudType>
 void Foam::Segregation<CloudType>::makeFields(const label n)
 {
     const fvMesh& mesh = this->owner().mesh();
@@ -89,13 +103,7 @@ void Foam::Segregation<CloudType>::updateFields()
 {
     const CloudType& cloud = this->owner();
 
-    label n = 0;
-    for (const auto& p : cloud)
-    {
-        n = max(n, p.typeId() + 1);
-    }
-    reduce(n, maxOp<label>());
-    makeFields(n);
+    makeFields(nTypes());
 
     for (volScalarField& a : alpha_)
     {
@@ -171,23 +179,10 @@ template<class CloudType>
 void Foam::Segregation<CloudType>::writeTables()
 {
     const CloudType& cloud = this->owner();
-    const fvMesh& mesh = cloud.mesh();
+    const vector& up = up_;
+    const scalar h0 = h0_, hTop = hTop_;
 
-    // Height against gravity from the lowest point of the mesh
-    const vector g(cloud.g().value());
-    const vector up(mag(g) > VSMALL ? -g/mag(g) : vector(0, 0, 1));
-    const scalarField hPoints(mesh.points() & up);
-    const scalar h0 = gMin(hPoints);
-    const scalar hTop = gMax(hPoints) - h0;
-
-    // Types that were there at the start stay in the table when all their
-    // parcels are gone
-    label n = count0_.size();
-    for (const auto& p : cloud)
-    {
-        n = max(n, p.typeId() + 1);
-    }
-    reduce(n, maxOp<label>());
+    const label n = nTypes();
 
     // Per type: count, mass, mass*height; mass histogram for H
     const label nBins = 2000;
@@ -358,7 +353,14 @@ Foam::Segregation<CloudType>::Segregation
         readInRange(this->coeffDict(), "window", 0, {0, 1e9, false, false})
     ),
     step_(0)
-{}
+{
+    // Heights against gravity from the lowest point of the (static) mesh
+    const vector g(owner.g().value());
+    up_ = mag(g) > VSMALL ? -g/mag(g) : vector(0, 0, 1);
+    const scalarField h(owner.mesh().points() & up_);
+    h0_ = gMin(h);
+    hTop_ = gMax(h) - h0_;
+}
 
 
 template<class CloudType>
@@ -378,7 +380,10 @@ Foam::Segregation<CloudType>::Segregation(const Segregation<CloudType>& s)
     massWarned_(s.massWarned_),
     table_(),
     layers_(),
-    step_(s.step_)
+    step_(s.step_),
+    up_(s.up_),
+    h0_(s.h0_),
+    hTop_(s.hTop_)
 {
     // The fields are made again at the next evaluation (a copy must not
     // register a second field of the same name), the files at the next row

@@ -128,13 +128,23 @@ class Segregation
         //- Steps since the start
         label step_;
 
+        //- Unit vector against gravity, lowest height of the mesh and the
+        //  height of the mesh above it
+        vector up_;
+        scalar h0_;
+        scalar hTop_;
+
 
     // Private Member Functions
 
         //- The jetsam typeId, with a clear error when missing
         static label readJetsam(const dictionary& dict);
 
-        //- Make the fields of types 0 .. n-1 (n = max typeId + 1)
+        //- Number of types: max typeId + 1 over processors, and at least
+        //  as many as at the first evaluation
+        label nTypes() const;
+
+        //- Make the fields of types 0 .. n-1
         void makeFields(const label n);
 
         //- Bin the parcels into the per-type fields

@@ -202,6 +202,7 @@ void Foam::BedInjection<CloudType>::generate()
 
     DynamicList<point> positions;
     DynamicList<label> typeOf;
+    scalar V = 0;
     scalar z0 = box.min().z();
     for (const label k : order)
     {
@@ -209,6 +210,7 @@ void Foam::BedInjection<CloudType>::generate()
         const scalar Vparcel =
             t.nParticle*constant::mathematical::pi/6*pow3(t.d);
         const label n(std::round(t.fraction*alpha*box.volume()/Vparcel));
+        V += n*Vparcel;
 
         // layered: a slab of the box in proportion to the type's share
         point lo = box.min(), hi = box.max();
@@ -230,13 +232,6 @@ void Foam::BedInjection<CloudType>::generate()
 
     positions_.transfer(positions);
     typeOf_.transfer(typeOf);
-
-    scalar V = 0;
-    forAll(typeOf_, i)
-    {
-        const particleType& t = types_[typeOf_[i]];
-        V += t.nParticle*constant::mathematical::pi/6*pow3(t.d);
-    }
     this->volumeTotal_ = V;
 
     Info<< "    " << arrangement << " bed of " << positions_.size()
