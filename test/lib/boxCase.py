@@ -26,7 +26,7 @@ DEFAULTS = dict(
     box="0.01 0.01 0.01", cells="1 1 1", nu="1e-2", rhoc="1.2", Uin="0",
     coupled="true", dt="2e-5", steps="20", write="0", drag="sphereDrag",
     gravity="true", packing="stockExplicit", damping="none", isotropy="none",
-    averaging="basic", rho="2500", seed="1", alphaPacked="0.65",
+    averaging="basic", rho="2500", seed="1", alphaPacked="0.65", pSolid="10.0", eps="1.0e-7", applyGravity="false", tsm="nonEquilibrium", edamp="0.9",
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
     topInteraction="rebound", e="0.97",
 )
@@ -50,9 +50,9 @@ STRESS = """        particleStressModel
         {
             type        HarrisCrighton;
             alphaPacked %(alphaPacked)s;
-            pSolid      10.0;
+            pSolid      %(pSolid)s;
             beta        2.0;
-            eps         1.0e-7;
+            eps         %(eps)s;
         }
 """
 
@@ -71,7 +71,7 @@ IMPLICIT = """implicitCoeffs
         alphaMin        0.0001;
         rhoMin          1.0;
         applyLimiting   true;
-        applyGravity    false;
+        applyGravity    %(applyGravity)s;
 %(stress)s    }
 """
 
@@ -83,7 +83,7 @@ def packing_entries(p):
     smoothStep<t1>:<t2>, linear<t1>:<t2>, power<n>."""
     stress = STRESS % p
     coeffs = {"explicit": EXPLICIT % dict(stress=stress),
-              "implicit": IMPLICIT % dict(stress=stress),
+              "implicit": IMPLICIT % dict(stress=stress, applyGravity=p["applyGravity"]),
               "none": ""}
     name = p["packing"]
     if name.startswith("file:"):
@@ -289,8 +289,8 @@ boundaryField
         forces += "        gravity;\n"
     damping = p["damping"]
     damping_coeffs = "" if damping == "none" else """
-    relaxationCoeffs { timeScaleModel { type nonEquilibrium; alphaPacked %s; e 0.9; } }
-""" % p["alphaPacked"]
+    relaxationCoeffs { timeScaleModel { type %(tsm)s; alphaPacked %(alphaPacked)s; e %(edamp)s; } }
+""" % p
     iso = p["isotropy"]
     iso_coeffs = "" if iso == "none" else """
     stochasticCoeffs { timeScaleModel { type isotropic; alphaPacked %s; e 0.9; } }

@@ -119,6 +119,73 @@ void Foam::BedInjection<CloudType>::readTypes()
 
 
 template<class CloudType>
+Foam::List<Foam::point> Foam::BedInjection<CloudType>::place
+(
+    const point& lo,
+    const point& hi,
+    const label n,
+    const bool stratified,
+    Random& rnd
+)
+{
+    List<point> p(n);
+    const vector span = hi - lo;
+    if (!stratified)
+    {
+        for (point& x : p)
+        {
+            x = lo + cmptMultiply(rnd.sample01<vector>(), span);
+        }
+        return p;
+    }
+
+    // A random point in each of n sites drawn without replacement from a
+    // lattice of m >= n near-cubic sites, in random order.  Cell volume
+    // fractions then scatter far less than with Poisson placement, which
+    // puts cells of a bed at 0.59 above close pack (0.65) and blows a
+    // packed gas-fluidized bed apart in its first steps.
+    if (n == 0)
+    {
+        return p;
+    }
+    const scalar s = cbrt(span.x()*span.y()*span.z()/n);
+    Vector<label> m
+    (
+        max(1, label(std::round(span.x()/s))),
+        max(1, label(std::round(span.y()/s))),
+        max(1, label(std::round(span.z()/s)))
+    );
+    while (m.x()*m.y()*m.z() < n)
+    {
+        // refine the direction with the coarsest sites
+        direction d = 0;
+        for (direction i = 1; i < 3; ++i)
+        {
+            if (span[i]/m[i] > span[d]/m[d])
+            {
+                d = i;
+            }
+        }
+        ++m[d];
+    }
+    const label nSites = m.x()*m.y()*m.z();
+    labelList site(identity(nSites));
+    for (label i = 0; i < n; ++i)
+    {
+        Swap(site[i], site[i + rnd.position<label>(0, nSites - 1 - i)]);
+    }
+    const vector h(span.x()/m.x(), span.y()/m.y(), span.z()/m.z());
+    forAll(p, i)
+    {
+        const label j = site[i];
+        const vector ijk(j % m.x(), (j/m.x()) % m.y(), j/(m.x()*m.y()));
+        p[i] = lo + cmptMultiply(ijk + rnd.sample01<vector>(), h);
+    }
+    return p;
+}
+
+
+template<class CloudType>
 void Foam::BedInjection<CloudType>::generate()
 {
     const dictionary& coeffs = this->coeffDict();
@@ -197,44 +264,115 @@ void Foam::BedInjection<CloudType>::generate()
             << " is unknown: allowed mixed, layered" << exit(FatalIOError);
     }
 
+    const word placement
+    (
+        coeffs.lookupOrDefault<word>("placement", "stratified")
+    );
+    if (placement != "stratified" && placement != "random")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "placement " << placement << " in " << coeffs.name()
+            << " is unknown: allowed stratified, random" << exit(FatalIOError);
+    }
+
     const label seed = coeffs.lookupOrDefault<label>("seed", 1);
     Random rnd(seed);
 
-    DynamicList<point> positions;
-    DynamicList<label> typeOf;
+    // Parcels per type; a mixed bed is one region for all types, a layered
+    // bed a slab of the box per type in proportion to its share
+    labelList n(types_.size());
     scalar V = 0;
-    scalar z0 = box.min().z();
     for (const label k : order)
     {
         const particleType& t = types_[k];
         const scalar Vparcel =
             t.nParticle*constant::mathematical::pi/6*pow3(t.d);
-        const label n(std::round(t.fraction*alpha*box.volume()/Vparcel));
-        V += n*Vparcel;
-
-        // layered: a slab of the box in proportion to the type's share
-        point lo = box.min(), hi = box.max();
-        if (arrangement == "layered")
-        {
-            lo.z() = z0;
-            hi.z() = z0 + t.fraction*span.z();
-            z0 = hi.z();
-        }
-        for (label i = 0; i < n; ++i)
-        {
-            positions.append(lo + cmptMultiply(rnd.sample01<vector>(), hi - lo));
-            typeOf.append(k);
-        }
+        n[k] = std::round(t.fraction*alpha*box.volume()/Vparcel);
+        V += n[k]*Vparcel;
         Info<< "    " << t.name << ": typeId " << t.typeId << ", "
-            << n << " parcels of " << t.nParticle << " particles, d = "
+            << n[k] << " parcels of " << t.nParticle << " particles, d = "
             << t.d << " m, rho = " << t.rho << " kg/m3" << endl;
+    }
+
+    DynamicList<point> positions;
+    DynamicList<label> typeOf;
+    const bool stratified = (placement == "stratified");
+    if (arrangement == "mixed")
+    {
+        positions.append(place(box.min(), box.max(), sum(n), stratified, rnd));
+        for (const label k : order)
+        {
+            typeOf.append(labelList(n[k], k));
+        }
+        if (stratified)
+        {
+            // Composition stratified in height too: along z the types
+            // follow in proportion (largest deficit next), shuffled within
+            // bands about one lattice site thick, so every layer of the bed
+            // starts at the requested composition to a parcel or so
+            const label N = positions.size();
+            labelList byZ(N);
+            {
+                scalarList z(N);
+                forAll(z, i)
+                {
+                    z[i] = positions[i].z();
+                }
+                sortedOrder(z, byZ);
+            }
+            labelList seq(N), given(types_.size(), 0);
+            forAll(seq, i)
+            {
+                label best = order[0];
+                scalar most = -GREAT;
+                for (const label k : order)
+                {
+                    const scalar deficit = scalar(n[k])*(i + 1)/N - given[k];
+                    if (deficit > most + SMALL)
+                    {
+                        most = deficit;
+                        best = k;
+                    }
+                }
+                seq[i] = best;
+                ++given[best];
+            }
+            const label band =
+                max(1, label(std::round(N*cbrt(box.volume()/N)/span.z())));
+            for (label i0 = 0; i0 < N; i0 += band)
+            {
+                const label i1 = min(N, i0 + band);
+                for (label i = i0; i < i1 - 1; ++i)
+                {
+                    Swap(seq[i], seq[i + rnd.position<label>(0, i1 - 1 - i)]);
+                }
+            }
+            forAll(byZ, i)
+            {
+                typeOf[byZ[i]] = seq[i];
+            }
+        }
+    }
+    else
+    {
+        scalar z0 = box.min().z();
+        for (const label k : order)
+        {
+            point lo = box.min(), hi = box.max();
+            lo.z() = z0;
+            hi.z() = z0 + types_[k].fraction*span.z();
+            z0 = hi.z();
+            positions.append(place(lo, hi, n[k], stratified, rnd));
+            typeOf.append(labelList(n[k], k));
+        }
     }
 
     positions_.transfer(positions);
     typeOf_.transfer(typeOf);
     this->volumeTotal_ = V;
 
-    Info<< "    " << arrangement << " bed of " << positions_.size()
+    Info<< "    " << arrangement << ", " << placement << " bed of "
+        << positions_.size()
         << " parcels in " << box << ", particle volume fraction "
         << V/box.volume() << " (target " << alpha << ")" << endl;
 }

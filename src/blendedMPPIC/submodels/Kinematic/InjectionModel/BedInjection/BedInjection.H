@@ -27,8 +27,12 @@ Description
     the stock injectors of v1912 cannot set up: they give every parcel the
     cloud's rho0 and the model's injectorID.
 
-    Parcel positions are uniform random in the box (or in each type's layer)
-    from the given seed, drawn identically on every processor; each
+    Parcel positions are drawn from the given seed, identically on every
+    processor, in the box (or in each type's layer): stratified (default)
+    puts each parcel at a random point of its own randomly chosen site of a
+    near-cubic lattice of about as many sites as parcels, so cell volume
+    fractions scatter little (a packed bed starts packed, not above close
+    pack in some cells); random is uniform (Poisson) placement.  Each
     processor keeps the parcels in its part of the mesh, so a parallel run
     starts from the same bed as a serial one.  The number of parcels of a
     type is round(fraction alpha V_box/(nParticle pi d^3/6)).
@@ -42,6 +46,7 @@ Usage
         box             (0 0 0) (0.15 0.015 0.15);  // min, max corners [m]
         alpha           0.59;       // particle volume fraction, (0, 0.9]
         arrangement     mixed;      // mixed | layered
+        placement       stratified; // stratified (default) | random
         layers          (jetsam flotsam);   // layered: bottom to top
         seed            1;          // optional, default 1
         U0              (0 0 0);    // optional, default (0 0 0)
@@ -139,6 +144,17 @@ private:
 
         //- Read and check the types
         void readTypes();
+
+        //- n positions in the box lo-hi, in random order: uniform random,
+        //  or stratified (one per randomly chosen site of a lattice)
+        static List<point> place
+        (
+            const point& lo,
+            const point& hi,
+            const label n,
+            const bool stratified,
+            Random& rnd
+        );
 
         //- Draw the positions of all parcels (same on every processor)
         void generate();

@@ -320,7 +320,6 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     CloudType& cloud = this->owner();
     const fvMesh& mesh = cloud.mesh();
     const scalar dt = cloud.db().time().deltaTValue();
-    const bool damping = cloud.dampingModel().active();
     const label n = cloud.size();
     const label nCells = mesh.nCells();
 
@@ -331,16 +330,20 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     scalarField& theta = theta_.primitiveFieldRef();
     theta = Zero;
 
-    // The increment of each parcel over the step that is blended: forces
-    // (linear track) and damping correction (still in UCorrect after the
-    // damping passes).  The inner model's contact correction (with the
-    // averages of this pass) is applied to each parcel as that model made
-    // it: it carries the sub-cell structure that keeps a bed from
-    // over-packing (the implicit model's normal flux blended with the
-    // position in the cell), which a cell average destroys; the implicit
-    // model's correction is the same for all particles at a location
-    // already.  (Blending it as well let a packed bed over-pack to
-    // theta = 1.4 and fail within 500 steps, see README.)
+    // The increment of each parcel over the step that is blended: the
+    // forces (linear track).  The damping correction (already applied by
+    // the damping passes) and the inner model's contact correction (with
+    // the averages of this pass) act on each parcel as their models make
+    // them.  Damping relaxes a parcel towards the local mean velocity: its
+    // cell average is about zero, so blending it would switch it off where
+    // phi = 1 and leave the relative velocities there undamped (a settled
+    // binary sediment then kept velocity fluctuations of 2 cm/s and
+    // re-mixed, see README).  The contact correction carries the sub-cell
+    // structure that keeps a bed from over-packing (the implicit model's
+    // normal flux blended with the position in the cell), which a cell
+    // average destroys, and the implicit model's is the same for all
+    // particles at a location already (blending it let a packed bed
+    // over-pack to theta = 1.4 and fail within 500 steps).
     label i = 0;
     for (parcelType& p : cloud)
     {
@@ -348,10 +351,6 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
         mass[i] = p.nParticle()*p.mass();
         inner[i] = inner_->velocityCorrection(p, dt);
         dU[i] = p.dUForce();
-        if (damping)
-        {
-            dU[i] += p.UCorrect();
-        }
         theta[cellOf[i]] += p.nParticle()*p.volume();
         ++i;
     }
@@ -372,7 +371,9 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     {
         // The stock velocity U1 before the contact correction written as
         // an Euler implicit step u1 = (u0 + dUA)/(1 + DDt) with the
-        // recorded DDt: the correction is then exactly zero where phi = 0
+        // recorded DDt: the correction is then exactly zero where phi = 0.
+        // u0 = U1 - dUForce holds the damping correction: damping counts
+        // as applied before the blended drag step
         scalarList DDt(n);
         List<vector> u0(n), dUA(n), u1(n);
         i = 0;

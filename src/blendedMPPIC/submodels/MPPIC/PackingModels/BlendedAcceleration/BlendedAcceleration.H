@@ -28,11 +28,13 @@ Description
         fluid in dense particle/fluid flows. Powder Technology 256, 39-51.
 
     Each parcel's acceleration over the step from the forces (drag,
-    buoyant gravity) and the damping model is blended between its own and
-    the mass-averaged one of all parcels of its cell, with a weight
-    phi(theta) of the cell's particle volume fraction only (0 dilute, 1 at
-    close pack).  The contact stress of an inner, stock packing model is
-    applied to each parcel as that model makes it: its correction carries
+    buoyant gravity) is blended between its own and the mass-averaged one
+    of all parcels of its cell, with a weight phi(theta) of the cell's
+    particle volume fraction only (0 dilute, 1 at close pack).  Where
+    phi = 1 relative velocities are then kept, not damped: use a damping
+    model (relaxation), which acts on each parcel unblended, as collisions
+    in a packed bed would.  The contact stress of an inner, stock packing
+    model is applied to each parcel as that model makes it: its correction carries
     the sub-cell structure that keeps a bed from over-packing, and the
     implicit model's is the same for all particles at a location already
     (blending it too let a packed bed over-pack to theta = 1.4).  Closely packed
@@ -50,9 +52,9 @@ Description
     below, and the verification problem A1 (see README and bam-model.md).
 
     Schemes (the kernel is BAM::splitCorrection / BAM::implicitVelocity):
-    - split: after the linear track (implicit own drag) and the damping
-      correction, each parcel has a velocity increment dU_p (forces and
-      damping only: no wall rebound, no injection velocity; recorded by
+    - split: after the linear track (implicit own drag) each parcel has a
+      velocity increment dU_p (forces only: no damping, no wall rebound,
+      no injection velocity; recorded by
       BlendedMPPICParcel).
       It is replaced by dU_p + phi (<dU>_m - dU_p) and the position moved
       by dt times the same correction.  Gas coupling unchanged (the

@@ -1,0 +1,76 @@
+"""Read and plot the tables of the segregation cloud function object
+(postProcessing/lagrangian/<cloud>/segregation/<t0>/{segregation,layers}.dat).
+Restarts add a folder per start time: the rows of all folders are joined in
+time order, a later start replacing the rows it repeats."""
+import glob
+import os
+
+import numpy as np
+
+
+def read_table(case, name, cloud="kinematicCloud"):
+    rows = {}
+    pattern = os.path.join(case, "postProcessing", "lagrangian", cloud,
+                           "segregation", "*", name)
+    for f in sorted(glob.glob(pattern),
+                    key=lambda p: float(os.path.basename(os.path.dirname(p)))):
+        for r in np.atleast_2d(np.loadtxt(f, comments="#")):
+            rows[round(r[0], 12)] = r
+    if not rows:
+        raise SystemExit("no %s in %s" % (name, pattern))
+    return np.array([rows[t] for t in sorted(rows)])
+
+
+def segregation(case, cloud="kinematicCloud"):
+    """Columns: Time H M x_J then n, mass, hMean per type."""
+    return read_table(case, "segregation.dat", cloud)
+
+
+def layers(case, cloud="kinematicCloud"):
+    """Columns: Time H x_J(layer 1, bottom) ... x_J(layer K, top)."""
+    return read_table(case, "layers.dat", cloud)
+
+
+def drift(case, t0, t1=None, cloud="kinematicCloud"):
+    """How far the layer profile moves from its value at t0 over [t0, t1]
+    (t1 default: the last row): the largest |x_J(t) - x_J(t0)| over the
+    layers and rows, and a noise bound for it, 3 sigma of a layer's
+    composition as the mean of n parcels of types drawn at random
+    (sigma = sqrt(x (1 - x)/n), n = parcels/nLayers, x = the mean jetsam
+    fraction): the change a random reshuffle of parcels across the layer
+    boundaries could make.  Also M and H at t0 and t1, the range of H
+    over the window, and whether the per-type parcel counts stayed."""
+    L = layers(case, cloud)
+    S = segregation(case, cloud)
+    t1 = L[-1, 0] if t1 is None else t1
+    w = (L[:, 0] >= t0 - 1e-9) & (L[:, 0] <= t1 + 1e-9)
+    if not w.any():
+        raise SystemExit("no rows of %s in [%g, %g]" % (case, t0, t1))
+    Lw = L[w]
+    d = np.abs(Lw[:, 2:] - Lw[0, 2:])
+    j = np.unravel_index(np.argmax(d), d.shape)
+    ws = (S[:, 0] >= t0 - 1e-9) & (S[:, 0] <= t1 + 1e-9)
+    Sw = S[ws]
+    nTypes = (S.shape[1] - 4)//3
+    counts = S[:, 4::3]
+    n = counts[0].sum()
+    x = S[0, 3]
+    k = Lw.shape[1] - 2
+    return dict(
+        t0=Lw[0, 0], t1=Lw[-1, 0], drift=d.max(), layer=j[1] + 1,
+        at=Lw[j[0], 0], tol=3*np.sqrt(x*(1 - x)/(n/k)), parcels=int(n),
+        nLayers=k, M0=Sw[0, 2], M1=Sw[-1, 2], H0=Sw[0, 1], H1=Sw[-1, 1],
+        Hmin=Sw[:, 1].min(), Hmax=Sw[:, 1].max(),
+        conserved=bool((counts == counts[0]).all()), nTypes=nTypes,
+        profile0=Lw[0, 2:], profile1=Lw[-1, 2:])
+
+
+def describe(label, r):
+    return ("%s: layer profile over %.3g-%.3g s moves by at most %.3f "
+            "(layer %d at %.3g s; 3-sigma noise bound %.3f for %d parcels in "
+            "%d layers), M %.3f -> %.3f, H %.4f -> %.4f m (range %.4f-%.4f), "
+            "parcel counts %s"
+            % (label, r["t0"], r["t1"], r["drift"], r["layer"], r["at"],
+               r["tol"], r["parcels"], r["nLayers"], r["M0"], r["M1"],
+               r["H0"], r["H1"], r["Hmin"], r["Hmax"],
+               "conserved" if r["conserved"] else "CHANGED"))
