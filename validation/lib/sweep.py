@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""Velocity sweep of a binary bed, stock against BAM: time-averaged mixing
+index and layer profile over a steady window, from the runs of
+validation/lib/sweepRun (run/<model>_U<U>/).
+
+    sweep.py <runDir> <t0> <title> [U_mf ...]
+
+Writes results.dat (U, model, mean M, its standard deviation over the
+window, rows, end time, mean of each layer), results.md (the same as a
+table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
+folder).  U_mf values are drawn as vertical lines (type 1, type 2, ...)."""
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+import segregationData as s
+
+
+def runs(run_dir):
+    out = []
+    for d in sorted(glob.glob(os.path.join(run_dir, "*_U*"))):
+        m = re.match(r"(.+)_U([0-9.]+)$", os.path.basename(d))
+        if m:
+            out.append((m.group(1), float(m.group(2)), d))
+    return out
+
+
+def main():
+    run_dir, t0, title = sys.argv[1], float(sys.argv[2]), sys.argv[3]
+    umf = [float(x) for x in sys.argv[4:]]
+    rows = []
+    for model, U, d in runs(run_dir):
+        try:
+            S = s.segregation(d)
+            L = s.layers(d)
+        except SystemExit:
+            continue
+        w = S[:, 0] >= t0
+        wl = L[:, 0] >= t0
+        if not w.any():
+            continue
+        rows.append(dict(model=model, U=U, case=d, S=S, L=L,
+                         M=S[w, 2].mean(), sd=S[w, 2].std(), n=int(w.sum()),
+                         tEnd=S[-1, 0], prof=np.nanmean(L[wl, 2:], axis=0)))
+    if not rows:
+        raise SystemExit("no runs with rows after t = %g in %s" % (t0, run_dir))
+    rows.sort(key=lambda r: (r["model"], r["U"]))
+
+    with open("results.dat", "w") as f:
+        f.write("# %s; window t >= %g s\n# U model M_mean M_std rows t_end"
+                " layer1..layerK (jetsam fraction, mean over the window)\n"
+                % (title, t0))
+        for r in rows:
+            f.write("%g %s %.4f %.4f %d %g %s\n" % (
+                r["U"], r["model"], r["M"], r["sd"], r["n"], r["tEnd"],
+                " ".join("%.4f" % x for x in r["prof"])))
+    with open("results.md", "w") as f:
+        f.write("| U (m/s) | model | M (mean over t ≥ %g s) | std | end (s) | jetsam fraction, bottom → top layer |\n"
+                "|---|---|---|---|---|---|\n" % t0)
+        for r in rows:
+            f.write("| %g | %s | %.3f | %.3f | %g | %s |\n" % (
+                r["U"], r["model"], r["M"], r["sd"], r["tEnd"],
+                " ".join("%.2f" % x for x in r["prof"])))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    models = sorted(set(r["model"] for r in rows))
+    colour = {m: c for m, c in zip(models, ("C0", "C3", "C2", "C1"))}
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for m in models:
+        R = [r for r in rows if r["model"] == m]
+        ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
+                    yerr=[r["sd"] for r in R], marker="o", capsize=3,
+                    color=colour[m], label=m)
+    for i, u in enumerate(umf):
+        ax.axvline(u, color="grey", ls=":", lw=1)
+        ax.text(u, 0.02, " U_mf %d" % (i + 1), rotation=90, fontsize=7,
+                color="grey", va="bottom")
+    ax.set_xlabel("U (m/s)")
+    ax.set_ylabel("M, mean over t ≥ %g s" % t0)
+    ax.set_ylim(0, 1.15)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig("M_vs_U.png", dpi=110)
+    plt.close(fig)
+
+    Us = sorted(set(r["U"] for r in rows))
+    fig, axes = plt.subplots(1, len(Us), figsize=(3.6*len(Us), 3.4),
+                             sharey=True, squeeze=False)
+    for ax, U in zip(axes[0], Us):
+        for r in rows:
+            if r["U"] == U:
+                ax.plot(r["S"][:, 0], r["S"][:, 2], color=colour[r["model"]],
+                        label=r["model"])
+        ax.axvline(t0, color="grey", ls=":", lw=1)
+        ax.set_title("U = %g m/s" % U, fontsize=9)
+        ax.set_xlabel("t (s)")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("M")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig("M_vs_t.png", dpi=110)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, len(Us), figsize=(3.2*len(Us), 3.6),
+                             sharey=True, squeeze=False)
+    for ax, U in zip(axes[0], Us):
+        for r in rows:
+            if r["U"] == U:
+                k = len(r["prof"])
+                z = (np.arange(k) + 0.5)/k
+                ax.plot(r["prof"], z, marker="o", color=colour[r["model"]],
+                        label=r["model"])
+        ax.axvline(0.5, color="grey", ls=":", lw=1)
+        ax.set_xlim(0, 1)
+        ax.set_title("U = %g m/s" % U, fontsize=9)
+        ax.set_xlabel("jetsam fraction")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("height / H")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle(title + " (mean over t ≥ %g s)" % t0, fontsize=9)
+    fig.tight_layout()
+    fig.savefig("layers.png", dpi=110)
+    plt.close(fig)
+    print(open("results.md").read())
+
+
+if __name__ == "__main__":
+    main()
