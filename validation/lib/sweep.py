@@ -3,12 +3,14 @@
 index and layer profile over a steady window, from the runs of
 validation/lib/sweepRun (run/<model>_U<U>/).
 
-    sweep.py <runDir> <t0> <title> [U_mf ...]
+    sweep.py <runDir> <t0> <title> [label=U_mf ...]
 
 Writes results.dat (U, model, mean M, its standard deviation over the
 window, rows, end time, mean of each layer), results.md (the same as a
 table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
-folder).  U_mf values are drawn as vertical lines (type 1, type 2, ...)."""
+folder).  U_mf values are drawn as labelled vertical lines.  Runs still
+changing over the window show as a large standard deviation: see
+M_vs_t.png before reading M_vs_U.png as steady."""
 import glob
 import os
 import re
@@ -30,7 +32,7 @@ def runs(run_dir):
 
 def main():
     run_dir, t0, title = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-    umf = [float(x) for x in sys.argv[4:]]
+    umf = [(x.split("=")[0], float(x.split("=")[-1])) for x in sys.argv[4:]]
     rows = []
     for model, U, d in runs(run_dir):
         try:
@@ -77,9 +79,9 @@ def main():
         ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
                     yerr=[r["sd"] for r in R], marker="o", capsize=3,
                     color=colour[m], label=m)
-    for i, u in enumerate(umf):
+    for label, u in umf:
         ax.axvline(u, color="grey", ls=":", lw=1)
-        ax.text(u, 0.02, " U_mf %d" % (i + 1), rotation=90, fontsize=7,
+        ax.text(u, 0.02, " U_mf %s" % label, rotation=90, fontsize=7,
                 color="grey", va="bottom")
     ax.set_xlabel("U (m/s)")
     ax.set_ylabel("M, mean over t ≥ %g s" % t0)
