@@ -49,6 +49,20 @@ Foam::BlendingFunctions::table::table
             << " [0, 1], not decreasing) in " << dict.name()
             << exit(FatalIOError);
     }
+    // A tableFile that is not there: say which keyword points at it (the
+    // Function1 itself only says that it cannot open a file)
+    if (dict.isDict("phiCoeffs") && dict.subDict("phiCoeffs").found("file"))
+    {
+        fileName file(dict.subDict("phiCoeffs").get<fileName>("file"));
+        file.expand();
+        if (!isFile(file))
+        {
+            FatalIOErrorInFunction(dict)
+                << "phi: phiCoeffs.file = " << file << " in " << dict.name()
+                << " does not exist (a table of (theta phi) pairs, phi in"
+                << " [0, 1], not decreasing)" << exit(FatalIOError);
+        }
+    }
     phi_ = Function1<scalar>::New("phi", dict);
 
     // Sampling catches what the user most likely got wrong: a decreasing
