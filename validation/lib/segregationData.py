@@ -51,7 +51,6 @@ def drift(case, t0, t1=None, cloud="kinematicCloud"):
     j = np.unravel_index(np.argmax(d), d.shape)
     ws = (S[:, 0] >= t0 - 1e-9) & (S[:, 0] <= t1 + 1e-9)
     Sw = S[ws]
-    nTypes = (S.shape[1] - 4)//3
     counts = S[:, 4::3]
     n = counts[0].sum()
     x = S[0, 3]
@@ -61,7 +60,7 @@ def drift(case, t0, t1=None, cloud="kinematicCloud"):
         at=Lw[j[0], 0], tol=3*np.sqrt(x*(1 - x)/(n/k)), parcels=int(n),
         nLayers=k, M0=Sw[0, 2], M1=Sw[-1, 2], H0=Sw[0, 1], H1=Sw[-1, 1],
         Hmin=Sw[:, 1].min(), Hmax=Sw[:, 1].max(),
-        conserved=bool((counts == counts[0]).all()), nTypes=nTypes,
+        conserved=bool((counts == counts[0]).all()),
         profile0=Lw[0, 2:], profile1=Lw[-1, 2:])
 
 

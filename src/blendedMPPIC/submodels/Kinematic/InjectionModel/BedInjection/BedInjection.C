@@ -142,8 +142,8 @@ Foam::List<Foam::point> Foam::BedInjection<CloudType>::place
     // A random point in each of n sites drawn without replacement from a
     // lattice of m >= n near-cubic sites, in random order.  Cell volume
     // fractions then scatter far less than with Poisson placement, which
-    // puts cells of a bed at 0.59 above close pack (0.65) and blows a
-    // packed gas-fluidized bed apart in its first steps.
+    // put cells of a bed at 0.59 at 0.68, above close pack (0.65), where
+    // the contact stress is near-singular.
     if (n == 0)
     {
         return p;
@@ -182,6 +182,65 @@ Foam::List<Foam::point> Foam::BedInjection<CloudType>::place
         p[i] = lo + cmptMultiply(ijk + rnd.sample01<vector>(), h);
     }
     return p;
+}
+
+
+template<class CloudType>
+Foam::labelList Foam::BedInjection<CloudType>::dealTypes
+(
+    const UList<point>& positions,
+    const labelList& n,
+    const labelList& order,
+    const boundBox& box,
+    Random& rnd
+)
+{
+    // Along z the types follow in proportion (largest deficit next),
+    // shuffled within bands about one lattice site thick, so every layer
+    // of the bed starts at the requested composition to a parcel or so
+    const label N = positions.size();
+    labelList byZ(N);
+    {
+        scalarList z(N);
+        forAll(z, i)
+        {
+            z[i] = positions[i].z();
+        }
+        sortedOrder(z, byZ);
+    }
+    labelList seq(N), given(n.size(), 0);
+    forAll(seq, i)
+    {
+        label best = order[0];
+        scalar most = -GREAT;
+        for (const label k : order)
+        {
+            const scalar deficit = scalar(n[k])*(i + 1)/N - given[k];
+            if (deficit > most + SMALL)
+            {
+                most = deficit;
+                best = k;
+            }
+        }
+        seq[i] = best;
+        ++given[best];
+    }
+    const label band =
+        max(1, label(std::round(N*cbrt(box.volume()/N)/box.span().z())));
+    for (label i0 = 0; i0 < N; i0 += band)
+    {
+        const label i1 = min(N, i0 + band);
+        for (label i = i0; i < i1 - 1; ++i)
+        {
+            Swap(seq[i], seq[i + rnd.position<label>(0, i1 - 1 - i)]);
+        }
+    }
+    labelList typeOf(N);
+    forAll(byZ, i)
+    {
+        typeOf[byZ[i]] = seq[i];
+    }
+    return typeOf;
 }
 
 
@@ -300,56 +359,15 @@ void Foam::BedInjection<CloudType>::generate()
     if (arrangement == "mixed")
     {
         positions.append(place(box.min(), box.max(), sum(n), stratified, rnd));
-        for (const label k : order)
-        {
-            typeOf.append(labelList(n[k], k));
-        }
         if (stratified)
         {
-            // Composition stratified in height too: along z the types
-            // follow in proportion (largest deficit next), shuffled within
-            // bands about one lattice site thick, so every layer of the bed
-            // starts at the requested composition to a parcel or so
-            const label N = positions.size();
-            labelList byZ(N);
+            typeOf.append(dealTypes(positions, n, order, box, rnd));
+        }
+        else
+        {
+            for (const label k : order)
             {
-                scalarList z(N);
-                forAll(z, i)
-                {
-                    z[i] = positions[i].z();
-                }
-                sortedOrder(z, byZ);
-            }
-            labelList seq(N), given(types_.size(), 0);
-            forAll(seq, i)
-            {
-                label best = order[0];
-                scalar most = -GREAT;
-                for (const label k : order)
-                {
-                    const scalar deficit = scalar(n[k])*(i + 1)/N - given[k];
-                    if (deficit > most + SMALL)
-                    {
-                        most = deficit;
-                        best = k;
-                    }
-                }
-                seq[i] = best;
-                ++given[best];
-            }
-            const label band =
-                max(1, label(std::round(N*cbrt(box.volume()/N)/span.z())));
-            for (label i0 = 0; i0 < N; i0 += band)
-            {
-                const label i1 = min(N, i0 + band);
-                for (label i = i0; i < i1 - 1; ++i)
-                {
-                    Swap(seq[i], seq[i + rnd.position<label>(0, i1 - 1 - i)]);
-                }
-            }
-            forAll(byZ, i)
-            {
-                typeOf[byZ[i]] = seq[i];
+                typeOf.append(labelList(n[k], k));
             }
         }
     }

@@ -156,6 +156,17 @@ private:
             Random& rnd
         );
 
+        //- Type index of each of the mixed bed's stratified positions,
+        //  n[k] of type k, the composition the same in every layer
+        static labelList dealTypes
+        (
+            const UList<point>& positions,
+            const labelList& n,
+            const labelList& order,
+            const boundBox& box,
+            Random& rnd
+        );
+
         //- Draw the positions of all parcels (same on every processor)
         void generate();
 

@@ -31,9 +31,10 @@ Description
     buoyant gravity) is blended between its own and the mass-averaged one
     of all parcels of its cell, with a weight phi(theta) of the cell's
     particle volume fraction only (0 dilute, 1 at close pack).  Where
-    phi = 1 relative velocities are then kept, not damped: use a damping
-    model (relaxation), which acts on each parcel unblended, as collisions
-    in a packed bed would.  The contact stress of an inner, stock packing
+    phi = 1 relative velocities are then kept, not damped; a damping model,
+    which acts on each parcel unblended, is the only thing that damps them
+    (not enough in a packed water sediment yet: README, A3).  The contact
+    stress of an inner, stock packing
     model is applied to each parcel as that model makes it: its correction carries
     the sub-cell structure that keeps a bed from over-packing, and the
     implicit model's is the same for all particles at a location already
