@@ -29,7 +29,10 @@ Description
       impulse sum m dt (A - D u'), to round-off;
     - phi = 0 gives the input back exactly (split: zero correction;
       implicit: the Euler implicit update, bit for bit);
-    - phi = 1 gives one increment for all parcels of a cell.
+    - phi = 1 gives one increment for all parcels of a cell;
+    - packed damping: nothing where phi < 1, cell momentum unchanged to
+      round-off where phi = 1, and with one drag rate per cell the velocity
+      relative to the cell mean shrinks by exactly 1/(1 + D dt).
     Prints each check with its numbers; exit status 1 on any failure.
 
 \*---------------------------------------------------------------------------*/
@@ -373,6 +376,58 @@ static void testRandom()
 }
 
 
+static void testPackedDamping()
+{
+    Random rnd(4321);
+    const label N = 2000, nCells = 8;
+    Cloud c = randomCloud(N, nCells, rnd);
+    // even cells packed, odd cells not
+    scalarList phi(nCells);
+    forAll(phi, i) phi[i] = (i % 2 == 0) ? 1 : 0.999;
+
+    List<vector> corr(N, Zero);
+    BAM::packedDamping(nCells, c.cellOf, c.mass, c.DDt, c.u0, phi, corr);
+    scalar maxLoose = 0;
+    List<vector> sumMC(nCells, Zero);
+    scalarList scale(nCells, Zero);
+    forAll(corr, p)
+    {
+        const label i = c.cellOf[p];
+        if (phi[i] < 1) maxLoose = max(maxLoose, mag(corr[p]));
+        sumMC[i] += c.mass[p]*corr[p];
+        scale[i] += c.mass[p]*mag(c.u0[p]);
+    }
+    check(maxLoose == 0, "packed damping, phi < 1: max |correction|", maxLoose, 0);
+    scalar worst = 0;
+    forAll(sumMC, i) worst = max(worst, mag(sumMC[i])/scale[i]);
+    const scalar tolSum = 2*N/nCells*eps;
+    check(worst <= tolSum, "packed damping: |sum m du|/sum m|u| per packed cell", worst, tolSum);
+
+    // one drag rate per cell: u_p - ubar -> (u_p - ubar)/(1 + DDt)
+    forAll(c.DDt, p) c.DDt[p] = 0.1*(1 + c.cellOf[p]);
+    corr = Zero;
+    BAM::packedDamping(nCells, c.cellOf, c.mass, c.DDt, c.u0, phi, corr);
+    List<vector> ubar(nCells, Zero);
+    scalarList M(nCells, Zero);
+    forAll(c.u0, p)
+    {
+        ubar[c.cellOf[p]] += c.mass[p]*c.u0[p];
+        M[c.cellOf[p]] += c.mass[p];
+    }
+    forAll(ubar, i) ubar[i] /= M[i];
+    scalar err = 0;
+    forAll(c.u0, p)
+    {
+        const label i = c.cellOf[p];
+        if (phi[i] < 1) continue;
+        const vector rel1 = c.u0[p] + corr[p] - ubar[i];
+        err = max(err, mag(rel1 - (c.u0[p] - ubar[i])/(1 + c.DDt[p])));
+    }
+    // the cell mean carries the round-off of its sum (velocities of order 1)
+    check(err <= tolSum, "packed damping, one rate: max |rel' - rel/(1 + D dt)|", err, tolSum);
+}
+
+
 int main(int argc, char *argv[])
 {
     Info<< "BAM kernel verification" << nl << endl;
@@ -400,6 +455,7 @@ int main(int argc, char *argv[])
     }
 
     testRandom();
+    testPackedDamping();
 
     Info<< nl << (nCheck - nFail) << " of " << nCheck << " checks passed"
         << endl;

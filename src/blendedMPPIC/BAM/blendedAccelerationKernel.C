@@ -93,6 +93,54 @@ void Foam::BAM::splitCorrection
 }
 
 
+void Foam::BAM::packedDamping
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const scalarUList& DDt,
+    const UList<vector>& u,
+    const scalarUList& phi,
+    UList<vector>& correction
+)
+{
+    const scalarList M(cellMass(nCells, cellOf, mass));
+
+    List<vector> ubar;
+    cellMassSum(nCells, cellOf, mass, u, ubar);
+    forAll(ubar, c)
+    {
+        if (M[c] > 0)
+        {
+            ubar[c] /= M[c];
+        }
+    }
+
+    List<vector> du(cellOf.size(), Zero);
+    forAll(cellOf, p)
+    {
+        const label c = cellOf[p];
+        if (phi[c] >= 1)
+        {
+            du[p] = -DDt[p]/(1 + DDt[p])*(u[p] - ubar[c]);
+        }
+    }
+
+    // Parcels of different drag relax at different rates: the sum of m du
+    // is not zero by itself
+    List<vector> meanDu;
+    cellMassSum(nCells, cellOf, mass, du, meanDu);
+    forAll(cellOf, p)
+    {
+        const label c = cellOf[p];
+        if (phi[c] >= 1)
+        {
+            correction[p] += du[p] - meanDu[c]/M[c];
+        }
+    }
+}
+
+
 void Foam::BAM::implicitVelocity
 (
     const label nCells,

@@ -48,6 +48,14 @@ Description
                    u'_p = (b_p - dt phi S)/a_p
                At phi = 0 it is the Euler implicit update of each parcel.
                The arguments are DDt_p = dt D_p and dUA_p = dt A_p.
+    packed damping (an option): in cells at phi = 1 each parcel's
+               velocity relative to the cell's mass-mean velocity ubar
+               relaxes at its own drag rate, Euler implicit,
+                   du_p = -DDt_p/(1 + DDt_p) (u_p - ubar) - <du>_c,
+               the cell's mass mean <du>_c subtracted so that the particle
+               momentum of every cell is unchanged.  The blend removes
+               the drag's differential forcing there, this restores its
+               damping of relative motion, which the blend also removes.
 
 SourceFiles
     blendedAccelerationKernel.C
@@ -93,6 +101,19 @@ void implicitVelocity
     UList<vector>& u1               // out: velocity at the end of the step
 );
 
+
+//- Packed damping: velocity change of each parcel in cells at phi >= 1
+//  (zero elsewhere), added to correction
+void packedDamping
+(
+    const label nCells,
+    const labelUList& cellOf,       // cell of each parcel
+    const scalarUList& mass,        // mass of each parcel (nParticle*m)
+    const scalarUList& DDt,         // dt times drag coefficient per mass
+    const UList<vector>& u,         // velocity
+    const scalarUList& phi,         // blending weight of each cell
+    UList<vector>& correction       // in/out: velocity correction
+);
 
 } // End namespace BAM
 } // End namespace Foam

@@ -95,7 +95,14 @@ void Foam::BedInjection<CloudType>::readTypes()
         pt.d = readInRange(t, "d", {0, 1, true, false});
         pt.rho = readInRange(t, "rho", {0, 1e5, true, false});
         pt.fraction = readInRange(t, "fraction", {0, 1, true, false});
-        pt.nParticle = readInRange(t, "nParticle", {0, 1e12, true, false});
+        // v1912 InjectionModel::inject silently drops parcels of fewer
+        // than one particle (and their mass)
+        pt.nParticle =
+            readInRange
+            (
+                t, "nParticle", {1, 1e12, false, false},
+                "(OpenFOAM drops parcels of fewer than one particle)"
+            );
         sumFraction += pt.fraction;
         types.append(pt);
     }
@@ -125,6 +132,7 @@ Foam::List<Foam::point> Foam::BedInjection<CloudType>::place
     const point& hi,
     const label n,
     const bool stratified,
+    const scalar jitter,
     Random& rnd
 )
 {
@@ -179,7 +187,14 @@ Foam::List<Foam::point> Foam::BedInjection<CloudType>::place
     {
         const label j = site[i];
         const vector ijk(j % m.x(), (j/m.x()) % m.y(), j/(m.x()*m.y()));
-        p[i] = lo + cmptMultiply(ijk + rnd.sample01<vector>(), h);
+        p[i] =
+            lo
+          + cmptMultiply
+            (
+                ijk + 0.5*(1 - jitter)*vector::one
+              + jitter*rnd.sample01<vector>(),
+                h
+            );
     }
     return p;
 }
@@ -333,6 +348,9 @@ void Foam::BedInjection<CloudType>::generate()
             << "placement " << placement << " in " << coeffs.name()
             << " is unknown: allowed stratified, random" << exit(FatalIOError);
     }
+    // 0 puts each parcel at its site's centre: a DEM bed then starts with
+    // no overlaps where the sites are wider than the particles
+    const scalar jitter = readInRange(coeffs, "jitter", 1, {0, 1, false, false});
 
     const label seed = coeffs.lookupOrDefault<label>("seed", 1);
     Random rnd(seed);
@@ -358,7 +376,7 @@ void Foam::BedInjection<CloudType>::generate()
     const bool stratified = (placement == "stratified");
     if (arrangement == "mixed")
     {
-        positions.append(place(box.min(), box.max(), sum(n), stratified, rnd));
+        positions.append(place(box.min(), box.max(), sum(n), stratified, jitter, rnd));
         if (stratified)
         {
             typeOf.append(dealTypes(positions, n, order, box, rnd));
@@ -380,7 +398,7 @@ void Foam::BedInjection<CloudType>::generate()
             lo.z() = z0;
             hi.z() = z0 + types_[k].fraction*span.z();
             z0 = hi.z();
-            positions.append(place(lo, hi, n[k], stratified, rnd));
+            positions.append(place(lo, hi, n[k], stratified, jitter, rnd));
             typeOf.append(labelList(n[k], k));
         }
     }

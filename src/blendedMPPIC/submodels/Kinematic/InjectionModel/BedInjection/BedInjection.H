@@ -47,6 +47,9 @@ Usage
         alpha           0.59;       // particle volume fraction, (0, 0.9]
         arrangement     mixed;      // mixed | layered
         placement       stratified; // stratified (default) | random
+        jitter          1;          // stratified: share of its site over
+                                    // which a parcel is placed at random,
+                                    // [0, 1], default 1; 0: site centres
         layers          (jetsam flotsam);   // layered: bottom to top
         seed            1;          // optional, default 1
         U0              (0 0 0);    // optional, default (0 0 0)
@@ -59,7 +62,7 @@ Usage
                 d           1.5e-3; // diameter [m], > 0
                 rho         2524;   // material density [kg/m3], > 0
                 fraction    0.5;    // share of the particle volume, (0, 1]
-                nParticle   5;      // particles per parcel, > 0
+                nParticle   5;      // particles per parcel, >= 1
             }
             jetsam
             {
@@ -146,13 +149,15 @@ private:
         void readTypes();
 
         //- n positions in the box lo-hi, in random order: uniform random,
-        //  or stratified (one per randomly chosen site of a lattice)
+        //  or stratified (one per randomly chosen site of a lattice, at
+        //  random within the share jitter of the site about its centre)
         static List<point> place
         (
             const point& lo,
             const point& hi,
             const label n,
             const bool stratified,
+            const scalar jitter,
             Random& rnd
         );
 

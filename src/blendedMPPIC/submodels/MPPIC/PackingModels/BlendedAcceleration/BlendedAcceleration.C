@@ -109,6 +109,25 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::readScheme
 
 
 template<class CloudType>
+bool Foam::PackingModels::BlendedAcceleration<CloudType>::readPackedDamping
+(
+    const dictionary& coeffs
+)
+{
+    const word value(coeffs.lookupOrDefault<word>("packedDamping", "off"));
+    const Switch s(value, true);
+    if (!s.valid())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "packedDamping " << value << " in " << coeffs.name()
+            << " is not a switch; allowed on, off (default off)"
+            << exit(FatalIOError);
+    }
+    return s;
+}
+
+
+template<class CloudType>
 Foam::autoPtr<Foam::PackingModel<CloudType>>
 Foam::PackingModels::BlendedAcceleration<CloudType>::newInner
 (
@@ -245,6 +264,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     PackingModel<CloudType>(owner),
     coeffs_(coeffsDict(dict)),
     scheme_(readScheme(coeffs_)),
+    packedDamping_(readPackedDamping(coeffs_)),
     inner_(newInner(coeffs_, owner)),
     blending_(),
     theta_
@@ -276,12 +296,16 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
             alphaPacked(coeffs_)
         );
 
-    // The implicit scheme needs each parcel's drag coefficient over the
-    // step, which the parcels then record in the linear track
-    CloudType::parcelType::recordDrag() = (scheme_ == scheme::implicit);
+    // The implicit scheme and the packed damping need each parcel's drag
+    // coefficient over the step, which the parcels then record in the
+    // linear track
+    CloudType::parcelType::recordDrag() =
+        (scheme_ == scheme::implicit || packedDamping_);
 
     Info<< "    Blended acceleration: scheme " << schemeNames[scheme_]
-        << ", inner packing model " << inner_->type() << ", phi ";
+        << ", inner packing model " << inner_->type()
+        << ", packed damping " << (packedDamping_ ? "on" : "off")
+        << ", phi ";
     blending_->info(Info);
     Info<< endl;
 }
@@ -303,6 +327,31 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::clone() const
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::parcelArrays::
+setSize(const label n, const bool implicit, const bool damping)
+{
+    // DynamicLists: reallocated only when the cloud outgrows them (a step
+    // that allocated them anew page-faulted on every one: 6 % of a step
+    // at 1e5 parcels, validation/benchmark)
+    cell.setSize(n);
+    mass.setSize(n);
+    inner.setSize(n);
+    dU.setSize(n);
+    corr.setSize(n);
+    if (implicit || damping)
+    {
+        DDt.setSize(n);
+        U.setSize(n);
+    }
+    if (implicit)
+    {
+        u0.setSize(n);
+        dUA.setSize(n);
+    }
+}
+
+
+template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
 (
     const bool store
@@ -322,10 +371,10 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     const scalar dt = cloud.db().time().deltaTValue();
     const label n = cloud.size();
     const label nCells = mesh.nCells();
+    const bool implicit = (scheme_ == scheme::implicit);
 
-    labelList cellOf(n);
-    scalarList mass(n);
-    List<vector> inner(n), dU(n);
+    parcelArrays& w = work_;
+    w.setSize(n, implicit, packedDamping_);
 
     scalarField& theta = theta_.primitiveFieldRef();
     theta = Zero;
@@ -342,16 +391,23 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     // structure that keeps a bed from over-packing (the implicit model's
     // normal flux blended with the position in the cell), which a cell
     // average destroys, and the implicit model's is the same for all
-    // particles at a location already (blending it let a packed bed
+    // particles at a location already (blending it too let a packed bed
     // over-pack to theta = 1.4 and fail within 500 steps).
+    // One pass over the cloud (a linked list: each pass is a cache miss
+    // per parcel) gathers all that the schemes need.
     label i = 0;
     for (parcelType& p : cloud)
     {
-        cellOf[i] = p.cell();
-        mass[i] = p.nParticle()*p.mass();
-        inner[i] = inner_->velocityCorrection(p, dt);
-        dU[i] = p.dUForce();
-        theta[cellOf[i]] += p.nParticle()*p.volume();
+        w.cell[i] = p.cell();
+        w.mass[i] = p.nParticle()*p.mass();
+        w.inner[i] = inner_->velocityCorrection(p, dt);
+        w.dU[i] = p.dUForce();
+        theta[w.cell[i]] += p.nParticle()*p.volume();
+        if (implicit || packedDamping_)
+        {
+            w.DDt[i] = p.DDt();
+            w.U[i] = p.U();
+        }
         ++i;
     }
     theta /= mesh.V();
@@ -361,11 +417,9 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     phi_.correctBoundaryConditions();
     const scalarField& phi = phi_.primitiveField();
 
-    List<vector> corr(n);
-
-    if (scheme_ == scheme::split)
+    if (!implicit)
     {
-        BAM::splitCorrection(nCells, cellOf, mass, dU, phi, corr);
+        BAM::splitCorrection(nCells, w.cell, w.mass, w.dU, phi, w.corr);
     }
     else
     {
@@ -374,49 +428,56 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
         // recorded DDt: the correction is then exactly zero where phi = 0.
         // u0 = U1 - dUForce holds the damping correction: damping counts
         // as applied before the blended drag step
-        scalarList DDt(n);
-        List<vector> u0(n), dUA(n), u1(n);
-        i = 0;
-        for (const parcelType& p : cloud)
+        forAll(w.cell, i)
         {
-            const vector U1 = p.U();
-            DDt[i] = p.DDt();
-            u0[i] = U1 - dU[i];
-            dUA[i] = dU[i] + DDt[i]*U1;
-            ++i;
+            w.u0[i] = w.U[i] - w.dU[i];
+            w.dUA[i] = w.dU[i] + w.DDt[i]*w.U[i];
         }
 
-        BAM::implicitVelocity(nCells, cellOf, mass, DDt, dUA, u0, phi, u1);
-
-        forAll(corr, i)
+        // u1 into corr, then the correction from it
+        BAM::implicitVelocity
+        (
+            nCells, w.cell, w.mass, w.DDt, w.dUA, w.u0, phi, w.corr
+        );
+        forAll(w.corr, i)
         {
-            corr[i] = u1[i] - (u0[i] + dUA[i])/(1 + DDt[i]);
+            w.corr[i] -= (w.u0[i] + w.dUA[i])/(1 + w.DDt[i]);
         }
 
         // The particles' drag impulse changed: the gas gets the opposite
         if (cloud.solution().coupled())
         {
             vectorField& UTrans = cloud.UTrans().field();
-            forAll(corr, i)
+            forAll(w.corr, i)
             {
-                UTrans[cellOf[i]] -= mass[i]*corr[i];
+                UTrans[w.cell[i]] -= w.mass[i]*w.corr[i];
             }
         }
+    }
+
+    if (packedDamping_)
+    {
+        // Relative to the cell's mean velocity after the blend
+        forAll(w.U, i)
+        {
+            w.U[i] += w.corr[i];
+        }
+        BAM::packedDamping(nCells, w.cell, w.mass, w.DDt, w.U, phi, w.corr);
     }
 
     i = 0;
     for (parcelType& p : cloud)
     {
-        p.UCorrect() = inner[i] + corr[i];
+        p.UCorrect() = w.inner[i] + w.corr[i];
         ++i;
     }
 
     if (debug)
     {
-        checkMomentum(cellOf, mass, dU, corr);
+        checkMomentum(w.cell, w.mass, w.dU, w.corr);
     }
 
-    report(cellOf, mass);
+    report(w.cell, w.mass);
 }
 
 

@@ -32,8 +32,13 @@ Description
     of all parcels of its cell, with a weight phi(theta) of the cell's
     particle volume fraction only (0 dilute, 1 at close pack).  Where
     phi = 1 relative velocities are then kept, not damped; a damping model,
-    which acts on each parcel unblended, is the only thing that damps them
-    (not enough in a packed water sediment yet: README, A3).  The contact
+    which acts on each parcel unblended, damps them, and so does the option
+    packedDamping: where phi = 1 each parcel's velocity relative to its
+    cell's mass-mean relaxes at the parcel's own drag rate (Euler implicit,
+    cell momentum unchanged), the damping the drag gave them before the
+    blend took it away.  Off by default, so that the model is the
+    reconstruction of bam-model.md (A1 exact); on in the settling column
+    tutorial (README, A3).  The contact
     stress of an inner, stock packing
     model is applied to each parcel as that model makes it: its correction carries
     the sub-cell structure that keeps a bed from over-packing, and the
@@ -82,6 +87,8 @@ Usage
     blendedAccelerationCoeffs
     {
         scheme          implicit;       // split | implicit
+        packedDamping   off;            // on: damp relative velocities
+                                        // where phi = 1 (default off)
 
         packingModel    explicit;       // inner contact-stress model:
                                         // explicit | implicit
@@ -123,6 +130,7 @@ SourceFiles
 #include "BlendingFunction.H"
 #include "volFields.H"
 #include "Enum.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -162,6 +170,9 @@ private:
         //- Scheme
         const scheme scheme_;
 
+        //- Damp relative velocities where phi = 1 (packedDamping)
+        const bool packedDamping_;
+
         //- The inner packing model (contact stress)
         autoPtr<PackingModel<CloudType>> inner_;
 
@@ -173,6 +184,18 @@ private:
 
         //- Blending weight of each cell
         volScalarField phi_;
+
+        //- Per-parcel work arrays of a step, kept between steps
+        struct parcelArrays
+        {
+            DynamicList<label> cell;
+            DynamicList<scalar> mass, DDt;
+            DynamicList<vector> inner, dU, corr, U, u0, dUA;
+
+            void setSize(const label n, const bool implicit, const bool damping);
+        };
+
+        parcelArrays work_;
 
 
     // Private Member Functions
@@ -192,6 +215,9 @@ private:
 
         //- Close pack of the inner model's particle stress model
         static scalar alphaPacked(const dictionary& coeffs);
+
+        //- packedDamping, a switch (default off)
+        static bool readPackedDamping(const dictionary& coeffs);
 
         //- The coefficients dictionary, with a clear error when missing
         static const dictionary& coeffsDict(const dictionary& dict);
