@@ -70,7 +70,8 @@ def main():
                 parcels[N], LABEL[m], best, best/parcels[N]*1e6, ratio, verdict,
                 mem[(N, m)]/1024))
     # linearity: us per parcel-step across N for each model
-    lines += ["", "Cost per parcel-step relative to the smallest bed (1 = linear in parcels):", ""]
+    lines += ["", "Cost per parcel-step relative to the smallest bed (1 = linear in parcels;"
+              " the smallest bed carries the fixed cost of the gas solve):", ""]
     for m in models:
         per = [min(t[(N, m)].values())/parcels[N] for N in Ns if (N, m) in t]
         lines.append("- %s: %s" % (LABEL[m], ", ".join("%.2f" % (p/per[0]) for p in per)))
@@ -85,8 +86,9 @@ def main():
         ax[0].loglog(x, y, "o-", label=LABEL[m])
         ax[1].semilogx(x, r, "o-", label=LABEL[m])
     x = np.array([parcels[N] for N in Ns], float)
-    y0 = min(t[(Ns[0], "implicit")].values())
-    ax[0].loglog(x, y0*x/x[0], "k:", label="linear in parcels")
+    # through the largest bed: the smallest carries the fixed cost of the gas
+    y1 = min(t[(Ns[-1], "implicit")].values())
+    ax[0].loglog(x, y1*x/x[-1], "k:", label="linear in parcels")
     ax[0].set_xlabel("parcels")
     ax[0].set_ylabel("wall time per step [s]")
     ax[0].legend(fontsize=8)

@@ -43,6 +43,28 @@ void cellMassSum
     }
 }
 
+// Mass-weighted mean over each cell of a parcel quantity (cell masses M)
+template<class Type>
+void cellMassMean
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const scalarUList& M,
+    const UList<Type>& value,
+    List<Type>& mean
+)
+{
+    cellMassSum(nCells, cellOf, mass, value, mean);
+    forAll(mean, c)
+    {
+        if (M[c] > 0)
+        {
+            mean[c] /= M[c];
+        }
+    }
+}
+
 // Mass of each cell
 scalarList cellMass
 (
@@ -76,14 +98,7 @@ void Foam::BAM::splitCorrection
     const scalarList M(cellMass(nCells, cellOf, mass));
 
     List<vector> meanDU;
-    cellMassSum(nCells, cellOf, mass, dU, meanDU);
-    forAll(meanDU, c)
-    {
-        if (M[c] > 0)
-        {
-            meanDU[c] /= M[c];
-        }
-    }
+    cellMassMean(nCells, cellOf, mass, M, dU, meanDU);
 
     forAll(cellOf, p)
     {
@@ -107,14 +122,7 @@ void Foam::BAM::packedDamping
     const scalarList M(cellMass(nCells, cellOf, mass));
 
     List<vector> ubar;
-    cellMassSum(nCells, cellOf, mass, u, ubar);
-    forAll(ubar, c)
-    {
-        if (M[c] > 0)
-        {
-            ubar[c] /= M[c];
-        }
-    }
+    cellMassMean(nCells, cellOf, mass, M, u, ubar);
 
     List<vector> du(cellOf.size(), Zero);
     forAll(cellOf, p)
@@ -129,13 +137,13 @@ void Foam::BAM::packedDamping
     // Parcels of different drag relax at different rates: the sum of m du
     // is not zero by itself
     List<vector> meanDu;
-    cellMassSum(nCells, cellOf, mass, du, meanDu);
+    cellMassMean(nCells, cellOf, mass, M, du, meanDu);
     forAll(cellOf, p)
     {
         const label c = cellOf[p];
         if (phi[c] >= 1)
         {
-            correction[p] += du[p] - meanDu[c]/M[c];
+            correction[p] += du[p] - meanDu[c];
         }
     }
 }
