@@ -9,7 +9,8 @@ Keys (defaults in DEFAULTS): box (Lx Ly Lz, m), cells (nx ny nz), nu, rhoc,
 Uin (superficial gas velocity through the bottom, 0: closed bottom),
 coupled, dt, steps, write (every N steps), drag, gravity, packing (a
 preset name or 'file:<path>' with the packingModel entries), damping,
-isotropy, averaging, rho (particle density), seed, and per type i = 0, 1, ...:
+isotropy, averaging, packedDamping (on | off, for the bam-* presets), rho
+(particle density), seed, and per type i = 0, 1, ...:
 d<i> (diameter), n<i> (parcels), np<i> (nParticle), z<i> (zmin zmax of the
 region, m), with the parcels placed uniformly at random (seeded) in it,
 U<i> (initial velocity "ux uy uz") and SOI<i> (injection time, s).
@@ -28,7 +29,7 @@ DEFAULTS = dict(
     gravity="true", packing="stockExplicit", damping="none", isotropy="none",
     averaging="basic", rho="2500", seed="1", alphaPacked="0.65", pSolid="10.0", eps="1.0e-7", applyGravity="false", tsm="nonEquilibrium", edamp="0.9",
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
-    topInteraction="rebound", e="0.97",
+    topInteraction="rebound", e="0.97", packedDamping="off",
 )
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -118,11 +119,12 @@ def packing_entries(p):
     blendedAccelerationCoeffs
     {
         scheme          %s;
+        packedDamping   %s;
         packingModel    %s;
 %s        %s
         blendingFunction { %s }
     }
-""" % (scheme, inner, extra, inner_coeffs, blend)
+""" % (scheme, p["packedDamping"], inner, extra, inner_coeffs, blend)
 
 
 def write(case, rel, cls, text):

@@ -73,7 +73,7 @@ def corners():
         ("implicitScheme", False, dict(packing="bam-implicit-implicit-smoothStep0.35:0.55"), {}, "implicit scheme"),
         ("explicitInner", False, dict(packing="bam-split-explicit-smoothStep0.35:0.55", eps="1.0e-7"), {},
          "BAM split on v1912's explicit model (Goldschmidt's)"),
-        ("packedDamping", False, dict(packing="file:packedDamping"), {}, "packedDamping on"),
+        ("packedDamping", False, dict(packedDamping="on"), {}, "packedDamping on"),
         ("singleParcel", True, dict(cells="1 1 1", box="0.01 0.01 0.01"), dict(single=True), "one parcel in one cell"),
         ("emptyCells", False, {}, dict(h=0.01, alpha=0.3), "bed in 1 of 10 cell layers, the rest empty"),
         ("parallel", True, dict(parallel=True), {}, "mpirun -np 2, processor boundary through the bed"),
@@ -146,14 +146,6 @@ def run_corner(work, name, changes, bedChanges, steps=STEPS["fast"]):
     open(fun, "w").write("segregation { type segregation; jetsam 1; interval 10; nLayers 2; }\n"
                          if not bed.get("single") else
                          "segregation { type segregation; jetsam 0; interval 10; nLayers 1; }\n")
-    if p["packing"] == "file:packedDamping":
-        f = os.path.join(work, name + ".packing")
-        stress = "particleStressModel { type HarrisCrighton; alphaPacked 0.65; pSolid %s; beta 2; eps %s; }" % (p["pSolid"], p["eps"])
-        open(f, "w").write(
-            "packingModel blendedAcceleration;\nblendedAccelerationCoeffs { scheme split; packedDamping on; "
-            "packingModel implicit; implicitCoeffs { alphaMin 0.0001; rhoMin 1; applyLimiting true; "
-            "applyGravity false; %s } blendingFunction { type smoothStep; theta1 0.35; theta2 0.55; } }\n" % stress)
-        p["packing"] = "file:" + f
     args = [sys.executable, os.path.join(HERE, "boxCase.py"), case] + \
         ["%s=%s" % kv for kv in p.items()] + ["injections=" + inj, "cloudFunctions=" + fun]
     subprocess.run(args, check=True, stdout=subprocess.DEVNULL)

@@ -124,26 +124,30 @@ void Foam::BAM::packedDamping
     List<vector> ubar;
     cellMassMean(nCells, cellOf, mass, M, u, ubar);
 
-    List<vector> du(cellOf.size(), Zero);
-    forAll(cellOf, p)
+    // The relaxation of parcel p towards ubar, computed twice rather than
+    // stored: no per-parcel list on the hot path
+    auto relax = [&](const label p, const label c)
     {
-        const label c = cellOf[p];
-        if (phi[c] >= 1)
-        {
-            du[p] = -DDt[p]/(1 + DDt[p])*(u[p] - ubar[c]);
-        }
-    }
+        return -DDt[p]/(1 + DDt[p])*(u[p] - ubar[c]);
+    };
 
     // Parcels of different drag relax at different rates: the sum of m du
     // is not zero by itself
-    List<vector> meanDu;
-    cellMassMean(nCells, cellOf, mass, M, du, meanDu);
+    List<vector> sumMdu(nCells, Zero);
     forAll(cellOf, p)
     {
         const label c = cellOf[p];
         if (phi[c] >= 1)
         {
-            correction[p] += du[p] - meanDu[c];
+            sumMdu[c] += mass[p]*relax(p, c);
+        }
+    }
+    forAll(cellOf, p)
+    {
+        const label c = cellOf[p];
+        if (phi[c] >= 1)
+        {
+            correction[p] += relax(p, c) - sumMdu[c]/M[c];
         }
     }
 }

@@ -296,11 +296,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
             alphaPacked(coeffs_)
         );
 
-    // The implicit scheme and the packed damping need each parcel's drag
-    // coefficient over the step, which the parcels then record in the
-    // linear track
-    CloudType::parcelType::recordDrag() =
-        (scheme_ == scheme::implicit || packedDamping_);
+    CloudType::parcelType::recordDrag() = needsDrag();
 
     Info<< "    Blended acceleration: scheme " << schemeNames[scheme_]
         << ", inner packing model " << inner_->type()
@@ -328,7 +324,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::clone() const
 
 template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::parcelArrays::
-setSize(const label n, const bool implicit, const bool damping)
+setSize(const label n, const bool drag, const bool implicit)
 {
     // DynamicLists: reallocated only when the cloud outgrows them (a step
     // that allocated them anew page-faulted on every one: 6 % of a step
@@ -338,7 +334,7 @@ setSize(const label n, const bool implicit, const bool damping)
     inner.setSize(n);
     dU.setSize(n);
     corr.setSize(n);
-    if (implicit || damping)
+    if (drag)
     {
         DDt.setSize(n);
         U.setSize(n);
@@ -372,9 +368,10 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     const label n = cloud.size();
     const label nCells = mesh.nCells();
     const bool implicit = (scheme_ == scheme::implicit);
+    const bool drag = needsDrag();
 
     parcelArrays& w = work_;
-    w.setSize(n, implicit, packedDamping_);
+    w.setSize(n, drag, implicit);
 
     scalarField& theta = theta_.primitiveFieldRef();
     theta = Zero;
@@ -403,7 +400,7 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
         w.inner[i] = inner_->velocityCorrection(p, dt);
         w.dU[i] = p.dUForce();
         theta[w.cell[i]] += p.nParticle()*p.volume();
-        if (implicit || packedDamping_)
+        if (drag)
         {
             w.DDt[i] = p.DDt();
             w.U[i] = p.U();

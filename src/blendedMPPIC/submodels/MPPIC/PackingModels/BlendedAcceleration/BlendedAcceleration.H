@@ -38,16 +38,15 @@ Description
     cell momentum unchanged), the damping the drag gave them before the
     blend took it away.  Off by default, so that the model is the
     reconstruction of bam-model.md (A1 exact); on in the settling column
-    tutorial (README, A3).  The contact
-    stress of an inner, stock packing
-    model is applied to each parcel as that model makes it: its correction carries
-    the sub-cell structure that keeps a bed from over-packing, and the
-    implicit model's is the same for all particles at a location already
-    (blending it too let a packed bed over-pack to theta = 1.4).  Closely packed
-    particles of different size or density then move together, as they do
-    in experiments, instead of passing through each other.  The blend adds
-    no viscosity or diffusion and conserves the particle momentum of every
-    cell.
+    tutorial (README, A3).  The contact stress of an inner, stock packing
+    model is applied to each parcel as that model makes it: its correction
+    carries the sub-cell structure that keeps a bed from over-packing, and
+    the implicit model's is the same for all particles at a location
+    already (blending it too let a packed bed over-pack to theta = 1.4).
+    Closely packed particles of different size or density then move
+    together, as they do in experiments, instead of passing through each
+    other.  The blend adds no viscosity or diffusion and conserves the
+    particle momentum of every cell.
 
     What is from the paper (its abstract and introduction): the blend of
     the own and the collective acceleration, phi of volume fraction alone,
@@ -192,7 +191,9 @@ private:
             DynamicList<scalar> mass, DDt;
             DynamicList<vector> inner, dU, corr, U, u0, dUA;
 
-            void setSize(const label n, const bool implicit, const bool damping);
+            //- n entries; DDt and U only when drag, u0 and dUA only
+            //  when implicit
+            void setSize(const label n, const bool drag, const bool implicit);
         };
 
         parcelArrays work_;
@@ -218,6 +219,13 @@ private:
 
         //- packedDamping, a switch (default off)
         static bool readPackedDamping(const dictionary& coeffs);
+
+        //- The implicit scheme and the packed damping need each parcel's
+        //  drag coefficient over the step (recorded in the linear track)
+        bool needsDrag() const
+        {
+            return scheme_ == scheme::implicit || packedDamping_;
+        }
 
         //- The coefficients dictionary, with a clear error when missing
         static const dictionary& coeffsDict(const dictionary& dict);
