@@ -71,8 +71,11 @@ def corners():
         ("phi1", True, dict(packing="bam-split-implicit-one"), {}, "phi = 1 everywhere"),
         ("phi1implicit", False, dict(packing="bam-implicit-implicit-one"), {}, "phi = 1, implicit scheme"),
         ("implicitScheme", False, dict(packing="bam-implicit-implicit-smoothStep0.35:0.55"), {}, "implicit scheme"),
-        ("explicitInner", False, dict(packing="bam-split-explicit-smoothStep0.35:0.55", eps="1.0e-7"), {},
-         "BAM split on v1912's explicit model (Goldschmidt's)"),
+        # On v1912's explicit model a packed bed over-packed (theta 0.78-0.92
+        # in five variants, dt / 4 included): the model now refuses it
+        ("explicitInner", True, dict(packing="bam-split-explicit-smoothStep0.35:0.55", eps="1.0e-7"),
+         dict(refused="packingModel explicit .*not an allowed inner"),
+         "BAM split on v1912's explicit model: refused at start-up"),
         ("packedDamping", False, dict(packedDamping="on"), {}, "packedDamping on"),
         ("singleParcel", True, dict(cells="1 1 1", box="0.01 0.01 0.01"), dict(single=True), "one parcel in one cell"),
         ("emptyCells", False, {}, dict(h=0.01, alpha=0.3), "bed in 1 of 10 cell layers, the rest empty"),
@@ -163,6 +166,13 @@ def run_corner(work, name, changes, bedChanges, steps=STEPS["fast"]):
     else:
         rc = sh(["blendedMPPICFoam"], "log.blendedMPPICFoam")
     text = open(log).read()
+    if bed.get("refused"):
+        # pass: stopped at start-up by a FatalIOError with this message
+        refused = rc != 0 and "FOAM FATAL IO ERROR" in text and \
+            re.search(bed["refused"], " ".join(text.split())) is not None
+        return dict(name=name, ok=refused, ended=False, nan=False, thetaMax=float("nan"),
+                    conserved=True, detail="refused" if refused else "NOT REFUSED",
+                    U=p["Uin"], dt=float(p["dt"]), tau=tau, steps=0)
     ended = rc == 0 and re.search(r"^End", text, re.M) is not None
     nan = re.search(r"\bnan\b", text, re.I) is not None
     thetas = [float(x) for x in re.findall(r"Max cell volume fraction\s*=\s*(\S+)", text)

@@ -16,23 +16,27 @@ import numpy as np
 import segregationData as s
 
 
+def summarise(label, case, t0, t1=float("inf")):
+    """One run over t0 <= t <= t1: M (mean, sd), H, the mean layer profile,
+    rows in the window, how far it got, whether the parcel counts stayed."""
+    S, L = s.segregation(case), s.layers(case)
+    S, L = S[S[:, 0] <= t1 + 1e-9], L[L[:, 0] <= t1 + 1e-9]
+    w, wl = S[:, 0] >= t0, L[:, 0] >= t0
+    counts = S[:, 4::3]
+    return dict(
+        label=label, case=case, S=S, L=L, tEnd=S[-1, 0],
+        M=S[w, 2].mean() if w.any() else np.nan,
+        Msd=S[w, 2].std() if w.any() else np.nan,
+        H=S[w, 1].mean() if w.any() else np.nan,
+        profile=L[wl, 2:].mean(axis=0) if wl.any() else None,
+        n=int(w.sum()), conserved=bool((counts == counts[0]).all()))
+
+
 def main():
     md, png, window, title = sys.argv[1:5]
     t0, t1 = (list(map(float, window.split(":"))) + [float("inf")])[:2]
     runs = [a.split("=", 1) for a in sys.argv[5:]]
-    rows = []
-    for label, case in runs:
-        S, L = s.segregation(case), s.layers(case)
-        S, L = S[S[:, 0] <= t1 + 1e-9], L[L[:, 0] <= t1 + 1e-9]
-        w, wl = S[:, 0] >= t0, L[:, 0] >= t0
-        counts = S[:, 4::3]
-        rows.append(dict(
-            label=label, case=case, S=S, L=L, tEnd=S[-1, 0],
-            M=S[w, 2].mean() if w.any() else np.nan,
-            Msd=S[w, 2].std() if w.any() else np.nan,
-            H=S[w, 1].mean() if w.any() else np.nan,
-            profile=L[wl, 2:].mean(axis=0) if wl.any() else None,
-            n=int(w.sum()), conserved=bool((counts == counts[0]).all())))
+    rows = [summarise(label, case, t0, t1) for label, case in runs]
 
     out = ["| run | simulated to [s] | rows in window | M (mean ± sd) | H [m] | jetsam fraction per layer, bottom to top | parcel counts |",
            "|---|---|---|---|---|---|---|"]

@@ -9,11 +9,15 @@ import numpy as np
 
 
 def read_table(case, name, cloud="kinematicCloud"):
+    """From a case, or from a folder holding the tables (validation data)."""
     rows = {}
     pattern = os.path.join(case, "postProcessing", "lagrangian", cloud,
                            "segregation", "*", name)
-    for f in sorted(glob.glob(pattern),
-                    key=lambda p: float(os.path.basename(os.path.dirname(p)))):
+    files = sorted(glob.glob(pattern),
+                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
+    if not files and os.path.isfile(os.path.join(case, name)):
+        files = [os.path.join(case, name)]
+    for f in files:
         for r in np.atleast_2d(np.loadtxt(f, comments="#")):
             rows[round(r[0], 12)] = r
     if not rows:

@@ -61,8 +61,13 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
 )
 {
     // The stock contact-stress models; none would make BAM a pure blend of
-    // drag and gravity, which is allowed but then says so
-    static const wordList allowed({"explicit", "implicit", "none"});
+    // drag and gravity, which is allowed but then says so.  Not v1912's
+    // explicit model: it corrects a parcel only when it moves towards
+    // denser packing relative to the local mean, and the blend takes those
+    // relative velocities away, so a packed bed over-packs (cell volume
+    // fraction 0.78-0.92 against close pack 0.65 in all five variants of
+    // the stability corner explicitInner, dt down to a quarter included)
+    static const wordList allowed({"implicit", "none"});
 
     if (!coeffs.found("packingModel"))
     {
@@ -72,6 +77,16 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
             << exit(FatalIOError);
     }
     const word type(coeffs.get<word>("packingModel"));
+    if (type == "explicit")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << setprecision(6) << "packingModel explicit in " << coeffs.name()
+            << " is not an allowed inner packing model: the blend removes the"
+            << " relative velocities its correction acts on, and a packed bed"
+            << " over-packs (validation/stability, corner explicitInner); allowed "
+            << allowed << " (implicit: v1912's implicitCoeffs)"
+            << exit(FatalIOError);
+    }
     if (!allowed.found(type))
     {
         FatalIOErrorInFunction(coeffs)

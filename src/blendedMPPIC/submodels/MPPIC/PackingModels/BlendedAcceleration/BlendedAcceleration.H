@@ -43,6 +43,10 @@ Description
     carries the sub-cell structure that keeps a bed from over-packing, and
     the implicit model's is the same for all particles at a location
     already (blending it too let a packed bed over-pack to theta = 1.4).
+    v1912's explicit model is refused as the inner one: it corrects a parcel
+    only when it moves towards denser packing relative to the local mean,
+    the blend takes those relative velocities away, and a packed bed then
+    over-packs (validation/stability, corner explicitInner).
     Closely packed particles of different size or density then move
     together, as they do in experiments, instead of passing through each
     other.  The blend adds no viscosity or diffusion and conserves the
@@ -89,22 +93,22 @@ Usage
         packedDamping   off;            // on: damp relative velocities
                                         // where phi = 1 (default off)
 
-        packingModel    explicit;       // inner contact-stress model:
-                                        // explicit | implicit
-        explicitCoeffs                  // its stock coefficients
+        packingModel    implicit;       // inner contact-stress model:
+                                        // implicit | none (not explicit:
+                                        // a packed bed over-packs on it)
+        implicitCoeffs                  // its stock coefficients
         {
+            alphaMin        0.0001;
+            rhoMin          1.0;
+            applyLimiting   true;
+            applyGravity    false;
             particleStressModel
             {
                 type        HarrisCrighton;
                 alphaPacked 0.65;       // close pack, also used by phi
-                pSolid      10.0;
+                pSolid      5.0;
                 beta        2.0;
-                eps         1.0e-7;
-            }
-            correctionLimitingMethod
-            {
-                type        absolute;
-                e           0.9;
+                eps         1.0e-2;
             }
         }
 

@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Speed against accuracy of MP-PIC runs of one scene:
+
+    speedAccuracy.py <prefix> <t0>[:<t1>] <title> <refLabel>=<ref> <case>/ ...
+
+Each case's settings are read from the case itself (cells of blockMeshDict,
+nParticle of each bed type, deltaT, packing model, BAM scheme and inner
+model) and its cost from its solver log (the last ExecutionTime, CPU s; and
+ClockTime).  Over t0 <= t <= t1: M, its standard error (the spread of five
+block means: rows a few ms apart are not independent), and the layer
+profile; the errors against the reference are dM = M - M_ref and the rms
+over the layers of the profile difference.  A run is on the Pareto front
+when no other run is both cheaper and closer in that error.
+Writes <prefix>.md (table), <prefix>.dat (the numbers) and <prefix>.png
+(error against CPU time, both errors, the front drawn)."""
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+import compareRuns as cr
+
+
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
+def settings(case):
+    """cells, particles per parcel of each type, dt, packing, from the case"""
+    bm = read(os.path.join(case, "system", "blockMeshDict"))
+    cells = "x".join(re.search(r"hex\s*\([^)]*\)\s*\(([^)]*)\)", bm).group(1).split())
+    cp = read(os.path.join(case, "constant", "kinematicCloudProperties"))
+    ppp = "/".join(re.findall(r"nParticle\s+([0-9.eE+-]+);", cp))
+    dt = float(re.search(r"^deltaT\s+([^;]+);", read(os.path.join(case, "system", "controlDict")),
+                         re.M).group(1))
+    # the packingModel of subModels, then BAM's scheme and inner model
+    top = re.search(r"^\s*packingModel\s+(\w+);", cp, re.M).group(1)
+    if top == "blendedAcceleration":
+        bam = cp[cp.index("blendedAccelerationCoeffs"):]
+        scheme = re.search(r"scheme\s+(\w+);", bam).group(1)
+        inner = re.search(r"packingModel\s+(\w+);", bam).group(1)
+        packing = "BAM %s on %s" % (scheme, inner)
+    else:
+        packing = "stock %s" % top
+    return dict(cells=cells, ppp=ppp, dt=dt, packing=packing)
+
+
+def cost(case):
+    logs = glob.glob(os.path.join(case, "log.blendedMPPICFoam"))
+    if not logs:
+        return np.nan, np.nan, False
+    text = read(logs[0])
+    m = re.findall(r"ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", text)
+    ended = re.search(r"^End", text, re.M) is not None
+    return (float(m[-1][0]), float(m[-1][1]), ended) if m else (np.nan, np.nan, ended)
+
+
+def blockError(S, t0, t1, n=5):
+    w = (S[:, 0] >= t0) & (S[:, 0] <= t1 + 1e-9)
+    M = S[w, 2]
+    if len(M) < 2*n:
+        return np.nan
+    means = [b.mean() for b in np.array_split(M, n)]
+    return np.std(means, ddof=1)/np.sqrt(n)
+
+
+def front(xs, ys):
+    """indices not dominated (cheaper-or-equal and closer-or-equal, one strictly)"""
+    idx = []
+    for i in range(len(xs)):
+        if not any((xs[j] <= xs[i] and ys[j] <= ys[i]) and (xs[j] < xs[i] or ys[j] < ys[i])
+                   for j in range(len(xs))):
+            idx.append(i)
+    return sorted(idx, key=lambda i: xs[i])
+
+
+def main():
+    prefix, window, title, ref = sys.argv[1:5]
+    cases = [c.rstrip("/") for c in sys.argv[5:]]
+    t0, t1 = (list(map(float, window.split(":"))) + [float("inf")])[:2]
+    refLabel, refCase = ref.split("=", 1)
+    R = cr.summarise(refLabel, refCase, t0, t1)
+    R["se"] = blockError(R["S"], t0, t1)
+    runs = []
+    for c in cases:
+        name = os.path.basename(c)
+        r = cr.summarise(name, c, t0, t1)
+        r.update(settings(c))
+        r["cpu"], r["wall"], r["ended"] = cost(c)
+        r["se"] = blockError(r["S"], t0, t1)
+        r["parcels"] = int(r["S"][0, 4::3].sum())
+        r["dM"] = r["M"] - R["M"]
+        r["prof"] = np.sqrt(np.mean((r["profile"] - R["profile"])**2)) \
+            if r["profile"] is not None and len(r["profile"]) == len(R["profile"]) else np.nan
+        r["reached"] = r["ended"] or not np.isfinite(t1) or r["tEnd"] >= t1 - 1e-6
+        runs.append(r)
+    # the front of the runs that got to t1, the reference itself not among them
+    ok = [i for i, r in enumerate(runs) if r["ended"] and r["reached"]
+          and os.path.realpath(r["case"]) != os.path.realpath(refCase)]
+    fM = set(ok[i] for i in front([runs[k]["cpu"] for k in ok], [abs(runs[k]["dM"]) for k in ok]))
+    fP = set(ok[i] for i in front([runs[k]["cpu"] for k in ok], [runs[k]["prof"] for k in ok]))
+
+    out = ["Reference: %s, M %.3f ± %.3f (standard error of five block means over %g-%g s),"
+           " layer profile %s." % (refLabel, R["M"], R["se"], t0, R["tEnd"] if not np.isfinite(t1) else t1,
+                                   " ".join("%.2f" % x for x in R["profile"])), "",
+           "| run | cells | particles per parcel | parcels | dt [s] | packing | CPU [s] | wall [s] |"
+           " M ± se | dM | layer rms | front (M, layers) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for i, r in enumerate(runs):
+        status = "" if r["ended"] and r["reached"] else " (STOPPED at %.2f s)" % r["tEnd"]
+        out.append("| %s%s | %s | %s | %d | %g | %s | %.0f | %.0f | %.3f ± %.3f | %+.3f | %.3f | %s |" % (
+            r["label"], status, r["cells"], r["ppp"], r["parcels"], r["dt"], r["packing"],
+            r["cpu"], r["wall"], r["M"], r["se"], r["dM"], r["prof"],
+            ", ".join(k for k, f in (("M", fM), ("layers", fP)) if i in f) or "-"))
+    open(prefix + ".md", "w").write("\n".join(out) + "\n")
+    print("\n".join(out))
+    with open(prefix + ".dat", "w") as f:
+        f.write("# run cells ppp parcels dt cpu wall M seM dM layerRms (reference %s: M %.6g se %.3g)\n"
+                % (refLabel.replace(" ", "_"), R["M"], R["se"]))
+        for r in runs:
+            f.write("%s %s %s %d %g %.1f %.1f %.6g %.3g %.6g %.6g\n" % (
+                r["label"], r["cells"], r["ppp"], r["parcels"], r["dt"], r["cpu"], r["wall"],
+                r["M"], r["se"], r["dM"], r["prof"]))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    for a, key, f, lab in ((ax[0], "dM", fM, "|M - M_ref|"), (ax[1], "prof", fP, "layer profile rms error")):
+        for i, r in enumerate(runs):
+            if i not in ok:
+                continue
+            y = abs(r[key])
+            a.plot(r["cpu"], y, "o" if r["packing"].startswith("BAM") else "s",
+                   color="C0" if r["packing"].startswith("BAM") else "C3", ms=6)
+            a.annotate(r["label"], (r["cpu"], y), fontsize=7, xytext=(4, 3), textcoords="offset points")
+        fr = sorted(f, key=lambda i: runs[i]["cpu"])
+        if fr:
+            a.step([runs[i]["cpu"] for i in fr], [abs(runs[i][key]) for i in fr], where="post",
+                   color="0.5", lw=0.8, label="Pareto front")
+        if key == "dM" and np.isfinite(R["se"]):
+            a.axhline(2*R["se"], color="0.6", ls="--", lw=0.8, label="2 x reference's standard error")
+        a.set_xscale("log")
+        a.set_xlabel("CPU time [s]")
+        a.set_ylabel(lab)
+        a.set_ylim(bottom=0)
+        a.plot([], [], "o", color="C0", label="BAM")
+        a.plot([], [], "s", color="C3", label="stock")
+        a.legend(fontsize=7)
+    fig.suptitle(title + " (window %g-%g s)" % (t0, t1), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(prefix + ".png", dpi=110)
+
+
+if __name__ == "__main__":
+    main()
