@@ -171,7 +171,8 @@ def run_corner(work, name, changes, bedChanges, steps=STEPS["fast"]):
         refused = rc != 0 and "FOAM FATAL IO ERROR" in text and \
             re.search(bed["refused"], " ".join(text.split())) is not None
         return dict(name=name, ok=refused, ended=False, nan=False, thetaMax=float("nan"),
-                    conserved=True, detail="refused" if refused else "NOT REFUSED",
+                    conserved=True, refused=True,
+                    detail="refused (FatalIOError)" if refused else "NOT REFUSED",
                     U=p["Uin"], dt=float(p["dt"]), tau=tau, steps=0)
     ended = rc == 0 and re.search(r"^End", text, re.M) is not None
     nan = re.search(r"\bnan\b", text, re.I) is not None
@@ -218,6 +219,10 @@ def main():
         r = run_corner(work, name, changes, bedChanges, STEPS[mode])
         r["note"] = note
         rows.append(r)
+        if r.get("refused"):
+            print("  %s %-15s %-45s %s" % ("ok  " if r["ok"] else "FAIL", name, note, r["detail"]),
+                  flush=True)
+            continue
         print("  %s %-15s %-45s ends %s, max theta %.3f (<= %.2f), %s, %s; U %s m/s, dt/tau %.2g" % (
             "ok  " if r["ok"] else "FAIL", name, note, "yes" if r["ended"] else "NO",
             r["thetaMax"], ALPHA_PACKED + TOL, "counts kept" if r["conserved"] else "COUNTS CHANGED",
@@ -231,10 +236,16 @@ def main():
                  " corner's dt)." % STEPS[mode] +
                  " Pass: the run ends with no NaN, max cell volume fraction <= %.2f, per-type parcel"
                  " count and mass kept. tau: Stokes drag time of the smaller type with Wen-Yu's"
-                 " alpha_c^2.65, at the initial bed." % (ALPHA_PACKED + TOL), "",
+                 " alpha_c^2.65, at the initial bed. A refused corner passes when the solver stops at"
+                 " start-up with a FatalIOError naming the entry." % (ALPHA_PACKED + TOL), "",
                  "| corner | what | U [m/s] | dt/tau | steps | ends | max theta | per-type count, mass | result |",
                  "|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
+            if r.get("refused"):
+                lines.append("| %s | %s | %s | %.2g | - | stops at start-up | - | %s | %s |" % (
+                    r["name"], r["note"], r["U"], r["dt"]/r["tau"], r["detail"],
+                    "pass" if r["ok"] else "**FAIL**"))
+                continue
             lines.append("| %s | %s | %s | %.2g | %d | %s | %.3f | %s | %s |" % (
                 r["name"], r["note"], r["U"], r["dt"]/r["tau"], r["steps"],
                 "yes" if r["ended"] else "no", r["thetaMax"],

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Speed against accuracy of MP-PIC runs of one scene:
 
-    speedAccuracy.py <prefix> <t0>[:<t1>] <title> <refLabel>=<ref> <case>/ ...
+    speedAccuracy.py <prefix> <t0>[:<t1>] <title> <refLabel>=<ref> [finest=<name>] <case>/ ...
 
 Each case's settings are read from the case itself (cells of blockMeshDict,
 nParticle of each bed type, deltaT, packing model, BAM scheme and inner
@@ -10,7 +10,10 @@ ClockTime).  Over t0 <= t <= t1: M, its standard error (the spread of five
 block means: rows a few ms apart are not independent), and the layer
 profile; the errors against the reference are dM = M - M_ref and the rms
 over the layers of the profile difference.  A run is on the Pareto front
-when no other run is both cheaper and closer in that error.
+when no other run is both cheaper and closer in that error.  With
+finest=<name> (one of the cases), the errors against that run are given too:
+where the reference is another model (DEM), they separate the discretisation
+error of MP-PIC from its model error.
 Writes <prefix>.md (table), <prefix>.dat (the numbers) and <prefix>.png
 (error against CPU time, both errors, the front drawn)."""
 import glob
@@ -58,6 +61,13 @@ def cost(case):
     return (float(m[-1][0]), float(m[-1][1]), ended) if m else (np.nan, np.nan, ended)
 
 
+def parcelsFromLog(case):
+    """the parcels the bed injection reports, for a run without a table row"""
+    logs = glob.glob(os.path.join(case, "log.blendedMPPICFoam"))
+    m = re.search(r"bed of (\d+) parcels", read(logs[0])) if logs else None
+    return int(m.group(1)) if m else 0
+
+
 def blockError(S, t0, t1, n=5):
     w = (S[:, 0] >= t0) & (S[:, 0] <= t1 + 1e-9)
     M = S[w, 2]
@@ -79,7 +89,8 @@ def front(xs, ys):
 
 def main():
     prefix, window, title, ref = sys.argv[1:5]
-    cases = [c.rstrip("/") for c in sys.argv[5:]]
+    finest = [a.split("=", 1)[1] for a in sys.argv[5:] if a.startswith("finest=")]
+    cases = [c.rstrip("/") for c in sys.argv[5:] if not c.startswith("finest=")]
     t0, t1 = (list(map(float, window.split(":"))) + [float("inf")])[:2]
     refLabel, refCase = ref.split("=", 1)
     R = cr.summarise(refLabel, refCase, t0, t1)
@@ -87,17 +98,28 @@ def main():
     runs = []
     for c in cases:
         name = os.path.basename(c)
-        r = cr.summarise(name, c, t0, t1)
+        try:
+            r = cr.summarise(name, c, t0, t1)
+        except SystemExit:
+            # stopped before its first table row
+            r = dict(label=name, case=c, S=np.full((1, 10), np.nan), tEnd=0.0, M=np.nan,
+                     Msd=np.nan, H=np.nan, profile=None, n=0, conserved=False)
         r.update(settings(c))
         r["cpu"], r["wall"], r["ended"] = cost(c)
         r["se"] = blockError(r["S"], t0, t1)
-        r["parcels"] = int(r["S"][0, 4::3].sum())
+        r["parcels"] = int(np.nan_to_num(r["S"][0, 4::3]).sum())
         r["dM"] = r["M"] - R["M"]
+        r["parcels"] = r["parcels"] or parcelsFromLog(c)
         r["prof"] = np.sqrt(np.mean((r["profile"] - R["profile"])**2)) \
             if r["profile"] is not None and len(r["profile"]) == len(R["profile"]) else np.nan
         r["reached"] = r["ended"] or not np.isfinite(t1) or r["tEnd"] >= t1 - 1e-6
         runs.append(r)
     # the front of the runs that got to t1, the reference itself not among them
+    F = next((r for r in runs if finest and r["label"] == finest[0]), None)
+    for r in runs:
+        r["dMf"] = r["M"] - F["M"] if F else np.nan
+        r["proff"] = np.sqrt(np.mean((r["profile"] - F["profile"])**2)) \
+            if F and r["profile"] is not None else np.nan
     ok = [i for i, r in enumerate(runs) if r["ended"] and r["reached"]
           and os.path.realpath(r["case"]) != os.path.realpath(refCase)]
     fM = set(ok[i] for i in front([runs[k]["cpu"] for k in ok], [abs(runs[k]["dM"]) for k in ok]))
@@ -107,23 +129,26 @@ def main():
            " layer profile %s." % (refLabel, R["M"], R["se"], t0, R["tEnd"] if not np.isfinite(t1) else t1,
                                    " ".join("%.2f" % x for x in R["profile"])), "",
            "| run | cells | particles per parcel | parcels | dt [s] | packing | CPU [s] | wall [s] |"
-           " M ± se | dM | layer rms | front (M, layers) |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           " M ± se | dM | layer rms | front (M, layers) |" +
+           (" dM, layer rms against %s |" % finest[0] if F else ""),
+           "|---|---|---|---|---|---|---|---|---|---|---|---|" + ("---|" if F else "")]
     for i, r in enumerate(runs):
         status = "" if r["ended"] and r["reached"] else " (STOPPED at %.2f s)" % r["tEnd"]
         out.append("| %s%s | %s | %s | %d | %g | %s | %.0f | %.0f | %.3f ± %.3f | %+.3f | %.3f | %s |" % (
             r["label"], status, r["cells"], r["ppp"], r["parcels"], r["dt"], r["packing"],
             r["cpu"], r["wall"], r["M"], r["se"], r["dM"], r["prof"],
-            ", ".join(k for k, f in (("M", fM), ("layers", fP)) if i in f) or "-"))
+            ", ".join(k for k, f in (("M", fM), ("layers", fP)) if i in f) or "-") +
+            (" %+.3f, %.3f |" % (r["dMf"], r["proff"]) if F else ""))
     open(prefix + ".md", "w").write("\n".join(out) + "\n")
     print("\n".join(out))
     with open(prefix + ".dat", "w") as f:
-        f.write("# run cells ppp parcels dt cpu wall M seM dM layerRms (reference %s: M %.6g se %.3g)\n"
-                % (refLabel.replace(" ", "_"), R["M"], R["se"]))
+        f.write("# run cells ppp parcels dt cpu wall M seM dM layerRms dMfinest layerRmsFinest"
+                " (reference %s: M %.6g se %.3g; finest %s)\n"
+                % (refLabel.replace(" ", "_"), R["M"], R["se"], finest[0] if F else "-"))
         for r in runs:
-            f.write("%s %s %s %d %g %.1f %.1f %.6g %.3g %.6g %.6g\n" % (
+            f.write("%s %s %s %d %g %.1f %.1f %.6g %.3g %.6g %.6g %.6g %.6g\n" % (
                 r["label"], r["cells"], r["ppp"], r["parcels"], r["dt"], r["cpu"], r["wall"],
-                r["M"], r["se"], r["dM"], r["prof"]))
+                r["M"], r["se"], r["dM"], r["prof"], r["dMf"], r["proff"]))
 
     import matplotlib
     matplotlib.use("Agg")
@@ -134,9 +159,13 @@ def main():
             if i not in ok:
                 continue
             y = abs(r[key])
-            a.plot(r["cpu"], y, "o" if r["packing"].startswith("BAM") else "s",
-                   color="C0" if r["packing"].startswith("BAM") else "C3", ms=6)
+            mk = "o" if r["packing"].startswith("BAM") else "s"
+            col = "C0" if r["packing"].startswith("BAM") else "C3"
+            a.plot(r["cpu"], y, mk, color=col, ms=6)
             a.annotate(r["label"], (r["cpu"], y), fontsize=7, xytext=(4, 3), textcoords="offset points")
+            if F:
+                a.plot(r["cpu"], abs(r[key + "f" if key == "dM" else "proff"]), mk, mfc="none",
+                       color=col, ms=6)
         fr = sorted(f, key=lambda i: runs[i]["cpu"])
         if fr:
             a.step([runs[i]["cpu"] for i in fr], [abs(runs[i][key]) for i in fr], where="post",
@@ -149,7 +178,9 @@ def main():
         a.set_ylim(bottom=0)
         a.plot([], [], "o", color="C0", label="BAM")
         a.plot([], [], "s", color="C3", label="stock")
-        a.legend(fontsize=7)
+        if F:
+            a.plot([], [], "o", mfc="none", color="0.3", label="against %s (open)" % finest[0])
+        a.legend(fontsize=7, loc="center left")
     fig.suptitle(title + " (window %g-%g s)" % (t0, t1), fontsize=10)
     fig.tight_layout()
     fig.savefig(prefix + ".png", dpi=110)
