@@ -5,8 +5,8 @@
 
 Each case's settings are read from the case itself (cells of blockMeshDict,
 nParticle of each bed type, deltaT, packing model, BAM scheme and inner
-model) and its cost from its solver log (the last ExecutionTime, CPU s; and
-ClockTime).  Over t0 <= t <= t1: M, its standard error (the spread of five
+model) and its cost from its solver log (ExecutionTime, CPU s, and ClockTime
+at the last step up to t1).  Over t0 <= t <= t1: M, its standard error (the spread of five
 block means: rows a few ms apart are not independent), and the layer
 profile; the errors against the reference are dM = M - M_ref and the rms
 over the layers of the profile difference.  A run is on the Pareto front
@@ -51,14 +51,24 @@ def settings(case):
     return dict(cells=cells, ppp=ppp, dt=dt, packing=packing)
 
 
-def cost(case):
+def cost(case, t1=float("inf")):
+    """CPU and wall time at the last step with time <= t1 (a run that went
+    past the window is charged up to its end), and whether the run ended
+    or got to t1"""
     logs = glob.glob(os.path.join(case, "log.blendedMPPICFoam"))
     if not logs:
         return np.nan, np.nan, False
     text = read(logs[0])
-    m = re.findall(r"ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", text)
-    ended = re.search(r"^End", text, re.M) is not None
-    return (float(m[-1][0]), float(m[-1][1]), ended) if m else (np.nan, np.nan, ended)
+    cpu = wall = np.nan
+    t = 0.0
+    for m in re.finditer(r"^Time = (\S+)$|^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", text, re.M):
+        if m.group(1):
+            t = float(m.group(1))
+            if t > t1 + 1e-9:
+                return cpu, wall, True
+        else:
+            cpu, wall = float(m.group(2)), float(m.group(3))
+    return cpu, wall, re.search(r"^End", text, re.M) is not None
 
 
 def parcelsFromLog(case):
@@ -105,7 +115,7 @@ def main():
             r = dict(label=name, case=c, S=np.full((1, 10), np.nan), tEnd=0.0, M=np.nan,
                      Msd=np.nan, H=np.nan, profile=None, n=0, conserved=False)
         r.update(settings(c))
-        r["cpu"], r["wall"], r["ended"] = cost(c)
+        r["cpu"], r["wall"], r["ended"] = cost(c, t1)
         r["se"] = blockError(r["S"], t0, t1)
         r["parcels"] = int(np.nan_to_num(r["S"][0, 4::3]).sum())
         r["dM"] = r["M"] - R["M"]
