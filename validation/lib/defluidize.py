@@ -8,9 +8,12 @@ function objects pBottom, pTop) minus the gas' own hydrostatic head, averaged
 over the second half of each stage [t0, t1] at superficial velocity U,
 against the buoyant weight of the bed per area, W/A = sum_k m_k g (1 -
 rho_g/rho_k) / A (masses from the segregation table, densities from the
-solver log, A the bottom patch area).  U_mf: where the packed branch (the
-stages with dp < 0.8 W/A, fitted dp = a U + b U^2 through the origin, as
-Ergun) reaches W/A.  Writes <prefix>.md, <prefix>.dat, <prefix>.png."""
+solver log, A the bottom patch area; p times rho_g where the case's p is
+kinematic, as v1912's MPPICFoam's).  The fluidized plateau is dp at the first,
+highest velocity; U_mf is where the packed branch (the stages with dp below
+0.6 of the plateau, fitted dp = a U + b U^2 through the origin, as Ergun)
+reaches the plateau (the usual construction; for a binary bed the curve
+bends gradually between the types' U_mf).  Writes <prefix>.md, <prefix>.dat, <prefix>.png."""
 import glob
 import os
 import re
@@ -50,6 +53,8 @@ def main():
     n = min(len(tb), len(tt))
     assert np.allclose(tb[:n], tt[:n]), "pBottom and pTop rows differ in time"
     t, dp = tb[:n], pb[:n] - pt[:n]
+    p0 = open(os.path.join(case, "0.orig", "p")).read()
+    kinematic = re.search(r"dimensions\s*\[\s*0\s+2\s+-2", p0) is not None
 
     text = open(os.path.join(case, "log.blendedMPPICFoam")).read()
     rhos = [float(x) for x in re.findall(r"typeId \d+, \d+ parcels of .*?rho = (\S+) kg/m3", text)]
@@ -66,6 +71,9 @@ def main():
     z = [float(v.split()[2].rstrip(")")) for v in re.findall(r"\(([^()]+)\)", pts)
          if len(v.split()) == 3]
     head = rhog*G*(max(z) - min(z))
+    if kinematic:
+        # v1912's MPPICFoam solves for p/rho_g
+        dp = rhog*dp
 
     rows = []
     for t0, t1, U in stages:
@@ -74,24 +82,27 @@ def main():
         rows.append((U, d.mean(), d.std(), w.sum()))
     U = np.array([r[0] for r in rows])
     D = np.array([r[1] for r in rows])
-    packed = D < 0.8*W
+    # the fluidized plateau: the first (highest) velocity's dp; the packed
+    # branch: the stages below 0.6 of it
+    P = D[0]
+    packed = D < 0.6*P
     umf, fit = np.nan, None
     if packed.sum() >= 2:
         A = np.vstack([U[packed], U[packed]**2]).T
         a, b = np.linalg.lstsq(A, D[packed], rcond=None)[0]
         fit = (a, b)
-        roots = np.roots([b, a, -W]) if abs(b) > 0 else np.array([W/a])
+        roots = np.roots([b, a, -P]) if abs(b) > 0 else np.array([P/a])
         roots = roots[np.isreal(roots)].real
         roots = roots[roots > 0]
         umf = roots.min() if roots.size else np.nan
-    fluid = U > 1.2*umf if np.isfinite(umf) else ~packed
-    plateau = D[fluid].mean()/W if fluid.any() else np.nan
+    plateau = P/W
 
     out = ["%s: bed weight per area W/A = %.1f Pa (gas head %.1f Pa taken off); "
-           "U_mf = %.3f m/s where the packed branch (%d stages, dp = a U + b U^2, a = %s, b = %s) "
-           "reaches W/A; fluidized plateau dp/(W/A) = %.3f." % (
-               title, W, head, umf, packed.sum(),
-               "%.4g" % fit[0] if fit else "-", "%.4g" % fit[1] if fit else "-", plateau), "",
+           "fluidized plateau (dp at U = %g m/s) %.1f Pa = %.3f W/A; "
+           "U_mf = %.3f m/s where the packed branch (the %d stages below 0.6 of the plateau, "
+           "dp = a U + b U^2, a = %s, b = %s) reaches the plateau." % (
+               title, W, head, U[0], P, plateau, umf, packed.sum(),
+               "%.4g" % fit[0] if fit else "-", "%.4g" % fit[1] if fit else "-"), "",
            "| U [m/s] | dp [Pa] (second half of the stage) | sd | dp/(W/A) | rows |",
            "|---|---|---|---|---|"]
     for u, d, s, k in rows:
@@ -119,7 +130,8 @@ def main():
         u = np.linspace(0, max(U), 100)
         ax[1].plot(u, np.minimum(fit[0]*u + fit[1]*u*u, 1.5*W)/W, "--", color="0.5",
                    label="packed branch a U + b U^2")
-    ax[1].axhline(1, color="k", lw=0.5)
+    ax[1].axhline(1, color="k", lw=0.5, label="bed weight")
+    ax[1].axhline(plateau, color="0.5", lw=0.5, ls=":", label="plateau")
     if np.isfinite(umf):
         ax[1].axvline(umf, color="C3", lw=0.8, label="U_mf = %.3f m/s" % umf)
     ax[1].set_xlabel("superficial gas velocity U [m/s]")
