@@ -117,12 +117,10 @@ def main():
         r.update(settings(c))
         r["cpu"], r["wall"], r["ended"] = cost(c, t1)
         r["se"] = blockError(r["S"], t0, t1)
-        r["parcels"] = int(np.nan_to_num(r["S"][0, 4::3]).sum())
+        r["parcels"] = int(np.nan_to_num(r["S"][0, 4::3]).sum()) or parcelsFromLog(c)
         r["dM"] = r["M"] - R["M"]
-        r["parcels"] = r["parcels"] or parcelsFromLog(c)
         r["prof"] = np.sqrt(np.mean((r["profile"] - R["profile"])**2)) \
             if r["profile"] is not None and len(r["profile"]) == len(R["profile"]) else np.nan
-        r["reached"] = r["ended"] or not np.isfinite(t1) or r["tEnd"] >= t1 - 1e-6
         runs.append(r)
     # the front of the runs that got to t1, the reference itself not among them
     F = next((r for r in runs if finest and r["label"] == finest[0]), None)
@@ -130,7 +128,7 @@ def main():
         r["dMf"] = r["M"] - F["M"] if F else np.nan
         r["proff"] = np.sqrt(np.mean((r["profile"] - F["profile"])**2)) \
             if F and r["profile"] is not None else np.nan
-    ok = [i for i, r in enumerate(runs) if r["ended"] and r["reached"]
+    ok = [i for i, r in enumerate(runs) if r["ended"]
           and os.path.realpath(r["case"]) != os.path.realpath(refCase)]
     fM = set(ok[i] for i in front([runs[k]["cpu"] for k in ok], [abs(runs[k]["dM"]) for k in ok]))
     fP = set(ok[i] for i in front([runs[k]["cpu"] for k in ok], [runs[k]["prof"] for k in ok]))
@@ -143,7 +141,7 @@ def main():
            (" dM, layer rms against %s |" % finest[0] if F else ""),
            "|---|---|---|---|---|---|---|---|---|---|---|---|" + ("---|" if F else "")]
     for i, r in enumerate(runs):
-        status = "" if r["ended"] and r["reached"] else " (STOPPED at %.2f s)" % r["tEnd"]
+        status = "" if r["ended"] else " (STOPPED at %.2f s)" % r["tEnd"]
         out.append("| %s%s | %s | %s | %d | %g | %s | %.0f | %.0f | %.3f ± %.3f | %+.3f | %.3f | %s |" % (
             r["label"], status, r["cells"], r["ppp"], r["parcels"], r["dt"], r["packing"],
             r["cpu"], r["wall"], r["M"], r["se"], r["dM"], r["prof"],
