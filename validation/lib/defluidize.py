@@ -11,7 +11,8 @@ rho_g/rho_k) / A (masses from the segregation table, densities from the
 solver log, A the bottom patch area; p times rho_g where the case's p is
 kinematic, as v1912's MPPICFoam's).  The fluidized plateau is dp at the first,
 highest velocity; U_mf is where the packed branch (the stages with dp below
-0.6 of the plateau, fitted dp = a U + b U^2 through the origin, as Ergun)
+0.6 of the plateau, fitted dp = a U + b U^2 through the origin, as Ergun, with
+b >= 0: a branch that bends down is fitted dp = a U)
 reaches the plateau (the usual construction; for a binary bed the curve
 bends gradually between the types' U_mf).  Writes <prefix>.md, <prefix>.dat, <prefix>.png."""
 import glob
@@ -90,6 +91,12 @@ def main():
     if packed.sum() >= 2:
         A = np.vstack([U[packed], U[packed]**2]).T
         a, b = np.linalg.lstsq(A, D[packed], rcond=None)[0]
+        if b < 0:
+            # Ergun's inertial term is not negative: a packed branch that
+            # bends down is a bed loosening within its stages; then the
+            # viscous term alone, dp = a U
+            u, d = U[packed], D[packed]
+            a, b = (u*d).sum()/(u*u).sum(), 0.0
         fit = (a, b)
         roots = np.roots([b, a, -P]) if abs(b) > 0 else np.array([P/a])
         roots = roots[np.isreal(roots)].real
@@ -100,7 +107,7 @@ def main():
     out = ["%s: bed weight per area W/A = %.1f Pa (gas head %.1f Pa taken off); "
            "fluidized plateau (dp at U = %g m/s) %.1f Pa = %.3f W/A; "
            "U_mf = %.3f m/s where the packed branch (the %d stages below 0.6 of the plateau, "
-           "dp = a U + b U^2, a = %s, b = %s) reaches the plateau." % (
+           "dp = a U + b U^2 with b >= 0, a = %s, b = %s) reaches the plateau." % (
                title, W, head, U[0], P, plateau, umf, packed.sum(),
                "%.4g" % fit[0] if fit else "-", "%.4g" % fit[1] if fit else "-"), "",
            "| U [m/s] | dp [Pa] (second half of the stage) | sd | dp/(W/A) | rows |",

@@ -3,12 +3,14 @@
 index and layer profile over a steady window, from the runs of
 validation/lib/sweepRun (run/<model>_U<U>/).
 
-    sweep.py <runDir> <t0> <title> [label=U_mf ...]
+    sweep.py <runDir> <t0> <title> [label=U_mf ...] [ref:<label>=<U>:<M>[:<err>] ...]
 
 Writes results.dat (U, model, mean M, its standard deviation over the
 window, rows, end time, mean of each layer), results.md (the same as a
 table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
-folder).  U_mf values are drawn as labelled vertical lines.  Runs still
+folder).  U_mf values are drawn as labelled vertical lines, reference
+values of M (e.g. a CFD-DEM run, with its own window) as black points.
+Only the runs of the models bam and stock count (run/ may hold others).  Runs still
 changing over the window show as a large standard deviation: see
 M_vs_t.png before reading M_vs_U.png as steady."""
 import glob
@@ -32,9 +34,18 @@ def runs(run_dir):
 
 def main():
     run_dir, t0, title = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-    umf = [(x.split("=")[0], float(x.split("=")[-1])) for x in sys.argv[4:]]
+    umf = [(x.split("=")[0], float(x.split("=")[-1])) for x in sys.argv[4:]
+           if not x.startswith("ref:")]
+    refs = []
+    for x in sys.argv[4:]:
+        if x.startswith("ref:"):
+            label, v = x[4:].split("=", 1)
+            v = [float(y) for y in v.split(":")]
+            refs.append((label, v[0], v[1], v[2] if len(v) > 2 else 0.0))
     rows = []
     for model, U, d in runs(run_dir):
+        if model not in ("bam", "stock"):
+            continue
         try:
             S = s.segregation(d)
             L = s.layers(d)
@@ -79,6 +90,9 @@ def main():
         ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
                     yerr=[r["sd"] for r in R], marker="o", capsize=3,
                     color=colour[m], label=m)
+    for k, (label, u, M, err) in enumerate(refs):
+        ax.errorbar([u], [M], yerr=[err], marker="sDv^"[k % 4], color="k", ls="none",
+                    capsize=3, label=label)
     for label, u in umf:
         ax.axvline(u, color="grey", ls=":", lw=1)
         ax.text(u, 0.02, " U_mf %s" % label, rotation=90, fontsize=7,

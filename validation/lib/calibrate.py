@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""Blending-function calibration against a reference at several velocities:
+
+    calibrate.py <prefix> <t0>:<t1> <refDir> <runDir>
+
+<refDir>/dem-U<U>/ holds the reference's segregation tables, <runDir>/
+<name>-U<U>/ the MP-PIC runs (name 'stock', or 'bam-<theta1>-<theta2>' for
+BAM with the smoothStep ramp theta1 -> theta2).  Over t0 <= t <= t1 (or to
+the end of the reference run at that U, if it is shorter), per run and U: M (± the standard error of five block means) and the rms over the layers
+of the difference between its window-averaged jetsam profile and the
+reference's; the fit is the ramp with
+the least layer rms averaged over the velocities that have a reference
+(M is a single number of the upper part of the bed; the profile says where
+the jetsam is), among the ramps that pass A2 where <runDir>/A2-<name>/ holds
+that ramp's packedColumn run: its layer profile within the 3-sigma bound of
+a random reshuffle (segregationData.drift), as test/packedColumn asserts.  Writes <prefix>.md, <prefix>.dat and <prefix>.png."""
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+import compareRuns as cr
+import segregationData as sd
+from speedAccuracy import blockError
+
+
+def main():
+    prefix, window, refDir, runDir = sys.argv[1:5]
+    t0, t1 = map(float, window.split(":"))
+    # each velocity over t0 to t1 or to the end of its reference run
+    refs, win = {}, {}
+    for d in sorted(glob.glob(os.path.join(refDir, "dem-U*"))):
+        U = d.rsplit("-U", 1)[1]
+        end = cr.summarise("DEM", d, 0.0)["tEnd"]
+        win[U] = (t0, min(t1, end))
+        refs[U] = cr.summarise("DEM", d, *win[U])
+    runs, stopped = {}, {}
+    for d in sorted(glob.glob(os.path.join(runDir, "*-U*"))):
+        if not os.path.isdir(d):
+            continue
+        name, U = os.path.basename(d).rsplit("-U", 1)
+        if U not in refs:
+            continue
+        try:
+            r = cr.summarise(name, d, *win[U])
+        except SystemExit:
+            continue
+        if r["tEnd"] < win[U][1] - 0.05 or r["profile"] is None:
+            print("%s: got to %.3f s only, left out" % (d, r["tEnd"]))
+            stopped.setdefault(name, {})[U] = r["tEnd"]
+            continue
+        R = refs[U]
+        r["se"] = blockError(r["S"], *win[U])
+        r["dM"] = r["M"] - R["M"]
+        r["prof"] = np.sqrt(np.mean((r["profile"] - R["profile"])**2))
+        runs.setdefault(name, {})[U] = r
+    Us = sorted(refs, key=float)
+    names = sorted(runs, key=lambda n: (n != "stock", n))
+    full = [n for n in names if all(U in runs[n] for U in Us)]
+    if not full:
+        sys.exit("calibrate.py: no run has every velocity %s" % Us)
+    score = {n: np.mean([runs[n][U]["prof"] for U in Us]) for n in full}
+    a2 = {}
+    for n in names:
+        d = os.path.join(runDir, "A2-" + n)
+        if os.path.isdir(d):
+            a2[n] = sd.drift(d, 0)
+    ok = [n for n in full if n != "stock" and (not a2 or (n in a2 and a2[n]["drift"] <= a2[n]["tol"]))]
+    best = min(ok, key=score.get, default=None)
+
+    def ramp(n):
+        m = re.match(r"bam-([0-9.]+)-([0-9.]+)$", n)
+        return (float(m.group(1)), float(m.group(2))) if m else None
+
+    out = ["Reference: %s." % ", ".join(
+               "DEM at %s m/s over %.3g-%.3g s: M %.3f, profile %s" % (U, win[U][0], win[U][1], refs[U]["M"],
+                   " ".join("%.2f" % x for x in refs[U]["profile"])) for U in Us), "",
+           "| run | ramp theta1 -> theta2 | " + " | ".join(
+               "U %s: M ± se (dM) | layer rms" % U for U in Us) + " | mean layer rms | A2: profile moves (bound) |",
+           "|---|---|" + "---|---|"*len(Us) + "---|---|"]
+    dat = ["# DEM %s %.5f %.5f %.3g %.3g  (U, M, standard error of five block means, window)"
+           % (U, refs[U]["M"], blockError(refs[U]["S"], *win[U]), win[U][0], win[U][1]) for U in Us]
+    dat += ["# name theta1 theta2 " + " ".join("M_%s dM_%s rms_%s" % (U, U, U) for U in Us) + " mean_rms"]
+    for n in names:
+        rp = ramp(n)
+        cells = []
+        for U in Us:
+            r = runs[n].get(U)
+            if r:
+                cells += ["%.3f ± %.3f (%+.3f)" % (r["M"], r["se"], r["dM"]), "%.3f" % r["prof"]]
+            elif U in stopped.get(n, {}):
+                cells += ["STOPPED at %.2f s" % stopped[n][U], "-"]
+            else:
+                cells += ["-", "-"]
+        mark = " **fit**" if n == best else ""
+        A = a2.get(n)
+        out.append("| %s%s | %s | %s | %s | %s |" % (
+            n, mark, "%.2f -> %.2f" % rp if rp else "phi = 0", " | ".join(cells),
+            "%.3f" % score[n] if n in score else "-",
+            "%.3f (%.3f): %s" % (A["drift"], A["tol"], "passes" if A["drift"] <= A["tol"] else "FAILS")
+            if A else "-"))
+        if n in score:
+            dat.append("%s %s %s " % (n, *(("%g" % x for x in rp) if rp else ("nan", "nan"))) +
+                       " ".join("%.5f %.5f %.5f" % (runs[n][U]["M"], runs[n][U]["dM"], runs[n][U]["prof"])
+                                for U in Us) + " %.5f" % score[n])
+    free = min((n for n in full if n != "stock"), key=score.get, default=None)
+    if best:
+        out += ["", "Least mean layer rms%s: **%s** (%.3f; stock %s)%s." % (
+            " among the ramps that pass A2" if a2 else "", best, score[best],
+            "%.3f" % score["stock"] if "stock" in score else "not run",
+            "; of all ramps: %s (%.3f)" % (free, score[free]) if free != best else "")]
+    open(prefix + ".md", "w").write("\n".join(out) + "\n")
+    open(prefix + ".dat", "w").write("\n".join(dat) + "\n")
+    print("\n".join(out))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2 + len(Us), figsize=(4.2*(2 + len(Us)), 4))
+    bams = [n for n in full if ramp(n)]
+    x = [np.mean(ramp(n)) for n in bams]
+    order = np.argsort(x)
+    for k, U in enumerate(Us):
+        ax[0].plot(np.array(x)[order], [runs[bams[i]][U]["prof"] for i in order], "o-",
+                   color="C%d" % k, label="BAM, U %s m/s: layer rms" % U)
+        ax[0].plot(np.array(x)[order], [abs(runs[bams[i]][U]["dM"]) for i in order], "s--",
+                   color="C%d" % k, mfc="none", label="|dM|")
+        if "stock" in runs and U in runs["stock"]:
+            ax[0].axhline(runs["stock"][U]["prof"], color="C%d" % k, lw=0.8, ls=":",
+                          label="stock, layer rms")
+    ax[0].set_xlabel("ramp centre (theta1 + theta2)/2")
+    ax[0].set_ylabel("error against DEM")
+    ax[0].set_ylim(bottom=0)
+    ax[0].legend(fontsize=7)
+    for k, U in enumerate(Us):
+        a = ax[1 + k]
+        z = (np.arange(len(refs[U]["profile"])) + 0.5)/len(refs[U]["profile"])
+        a.plot(refs[U]["profile"], z, "k-o", lw=2, label="DEM")
+        for n, st in (("stock", "C3--s"), ("bam-0.35-0.55", "C0-^"), (best, "C2-d")):
+            if n in runs and U in runs[n] and (n != best or best != "bam-0.35-0.55"):
+                a.plot(runs[n][U]["profile"], z, st, label=n + (" (fit)" if n == best else ""))
+        a.set_title("U %s m/s, %.3g-%.3g s" % (U, win[U][0], win[U][1]))
+        a.set_xlabel("jetsam (ceramic) mass fraction")
+        a.set_ylabel("layer (bottom 0 to top 1)")
+        a.legend(fontsize=7)
+    a = ax[-1]
+    u = [float(U) for U in Us]
+    a.plot(u, [refs[U]["M"] for U in Us], "k-o", lw=2, label="DEM")
+    for n, st in (("stock", "C3--s"), ("bam-0.35-0.55", "C0-^"), (best, "C2-d")):
+        if n in full and (n != best or best != "bam-0.35-0.55"):
+            a.plot(u, [runs[n][U]["M"] for U in Us], st, label=n + (" (fit)" if n == best else ""))
+    a.axhline(1, color="0.6", lw=0.5)
+    a.set_xlabel("U [m/s]")
+    a.set_ylabel("M over each velocity's window")
+    a.set_title("M against U on the DEM scene")
+    a.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(prefix + ".png", dpi=110)
+
+
+if __name__ == "__main__":
+    main()
