@@ -119,6 +119,12 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2 + len(Us), figsize=(4.2*(2 + len(Us)), 4))
+    # stock, the tutorials' ramp and the fit, each once
+    styles = {}
+    for n, st in (("stock", "C3--s"), ("bam-0.35-0.55", "C0-^"), (best, "C2-d")):
+        if n in runs:
+            styles.setdefault(n, st)
+    shown = [(n, st, n + (" (fit)" if n == best else "")) for n, st in styles.items()]
     bams = [n for n in full if ramp(n)]
     x = [np.mean(ramp(n)) for n in bams]
     order = np.argsort(x)
@@ -138,9 +144,9 @@ def main():
         a = ax[1 + k]
         z = (np.arange(len(refs[U]["profile"])) + 0.5)/len(refs[U]["profile"])
         a.plot(refs[U]["profile"], z, "k-o", lw=2, label="DEM")
-        for n, st in (("stock", "C3--s"), ("bam-0.35-0.55", "C0-^"), (best, "C2-d")):
-            if n in runs and U in runs[n] and (n != best or best != "bam-0.35-0.55"):
-                a.plot(runs[n][U]["profile"], z, st, label=n + (" (fit)" if n == best else ""))
+        for n, st, label in shown:
+            if U in runs[n]:
+                a.plot(runs[n][U]["profile"], z, st, label=label)
         a.set_title("U %s m/s, %.3g-%.3g s" % (U, win[U][0], win[U][1]))
         a.set_xlabel("jetsam (ceramic) mass fraction")
         a.set_ylabel("layer (bottom 0 to top 1)")
@@ -148,9 +154,9 @@ def main():
     a = ax[-1]
     u = [float(U) for U in Us]
     a.plot(u, [refs[U]["M"] for U in Us], "k-o", lw=2, label="DEM")
-    for n, st in (("stock", "C3--s"), ("bam-0.35-0.55", "C0-^"), (best, "C2-d")):
-        if n in full and (n != best or best != "bam-0.35-0.55"):
-            a.plot(u, [runs[n][U]["M"] for U in Us], st, label=n + (" (fit)" if n == best else ""))
+    for n, st, label in shown:
+        if n in full:
+            a.plot(u, [runs[n][U]["M"] for U in Us], st, label=label)
     a.axhline(1, color="0.6", lw=0.5)
     a.set_xlabel("U [m/s]")
     a.set_ylabel("M over each velocity's window")
