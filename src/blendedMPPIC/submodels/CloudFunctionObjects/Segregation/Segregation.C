@@ -167,10 +167,18 @@ void Foam::Segregation<CloudType>::openFiles(const label n)
     t   << endl;
 
     layers_.reset(new OFstream(dir/"layers.dat"));
-    layers_()
-        << "# Jetsam (typeId " << jetsam_ << ") mass fraction in "
-        << nLayers_ << " equal layers from the bottom to the bed height H"
-        << nl << "# Time  H  x_J(layer 1, bottom) ... x_J(layer "
+    OFstream& l = layers_();
+    l   << "# Jetsam (typeId " << jetsam_ << ") mass fraction in "
+        << nLayers_ << " equal layers from the bottom to ";
+    if (layerHeight_ > 0)
+    {
+        l   << "the fixed height " << layerHeight_ << " m (layerHeight)";
+    }
+    else
+    {
+        l   << "the bed height H";
+    }
+    l   << nl << "# Time  H  x_J(layer 1, bottom) ... x_J(layer "
         << nLayers_ << ", top)" << endl;
 }
 
@@ -215,6 +223,7 @@ void Foam::Segregation<CloudType>::writeTables()
     }
 
     // Layers and upper part: jetsam mass, total mass
+    const scalar HL = layerHeight_ > 0 ? layerHeight_ : H;
     scalarField lay(2*nLayers_ + 4, Zero);
     for (const auto& p : cloud)
     {
@@ -222,9 +231,9 @@ void Foam::Segregation<CloudType>::writeTables()
         const scalar m = p.nParticle()*p.mass();
         const scalar mJ = p.typeId() == jetsam_ ? m : 0;
         const scalar h = (p.position() & up) - h0;
-        if (h < H)
+        if (h < HL)
         {
-            const label i = min(label(h/H*nLayers_), nLayers_ - 1);
+            const label i = min(label(h/HL*nLayers_), nLayers_ - 1);
             lay[2*i] += mJ;
             lay[2*i + 1] += m;
         }
@@ -348,6 +357,10 @@ Foam::Segregation<CloudType>::Segregation
     (
         readInRange(this->coeffDict(), "bedFraction", 0.99, {0, 1, true, false})
     ),
+    layerHeight_
+    (
+        readInRange(this->coeffDict(), "layerHeight", 0, {0, 1e9, false, false})
+    ),
     window_
     (
         readInRange(this->coeffDict(), "window", 0, {0, 1e9, false, false})
@@ -372,6 +385,7 @@ Foam::Segregation<CloudType>::Segregation(const Segregation<CloudType>& s)
     nLayers_(s.nLayers_),
     upperFraction_(s.upperFraction_),
     bedFraction_(s.bedFraction_),
+    layerHeight_(s.layerHeight_),
     window_(s.window_),
     alpha_(),
     alphaMean_(),

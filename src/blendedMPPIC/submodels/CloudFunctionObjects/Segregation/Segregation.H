@@ -35,7 +35,9 @@ Description
       the upper part being all particles higher than upperFraction H
       (1: mixed, 0: no jetsam up there); and in layers.dat the jetsam mass
       fraction of each of nLayers equal layers of the bed from the bottom
-      to H, like the sections of a defluidized bed.
+      to H, like the sections of a defluidized bed, or, with layerHeight,
+      to that fixed height: then a few parcels thrown above a packed bed,
+      which raise H, do not move the layer boundaries.
     Heights are measured against gravity from the lowest point of the mesh.
     The parcel count and mass of each type are checked against the first
     evaluation; a drift (any lost parcel, or mass by more than 1e-10
@@ -59,6 +61,8 @@ Usage
             nLayers         10;     // >= 1
             upperFraction   0.5;    // (0, 1), default 0.5: upper half
             bedFraction     0.99;   // (0, 1], default 0.99
+            layerHeight     0;      // m, >= 0, default 0: layers up to H
+                                    // of each row; > 0: up to this height
             window          0;      // s, >= 0, default 0: no running mean
         }
     }
@@ -106,6 +110,9 @@ class Segregation
 
         //- Fraction of the particle mass below H
         const scalar bedFraction_;
+
+        //- Top of the layers (0: the bed height H of each row)
+        const scalar layerHeight_;
 
         //- Time scale of the running mean of the fields (0: none)
         const scalar window_;
