@@ -77,3 +77,30 @@ def describe(label, r):
                r["tol"], r["parcels"], r["nLayers"], r["M0"], r["M1"],
                r["H0"], r["H1"], r["Hmin"], r["Hmax"],
                "conserved" if r["conserved"] else "CHANGED"))
+
+
+def blowups(case, factor=1e6, log="log.blendedMPPICFoam"):
+    """Times at which the cloud's linear kinetic energy in the solver's log
+    jumped above factor times its median over the run (1e6: a thousand
+    times the typical rms speed of the parcels): steps where a cell
+    over-packed and the contact stress threw parcels out at absurd speeds
+    (the run then goes on and the bed re-settles).  One time per event
+    (the first step of each excursion above the threshold); [] if the log
+    is missing or has no energies."""
+    path = os.path.join(case, log)
+    if not os.path.isfile(path):
+        return []
+    t, ke, now = [], [], None
+    with open(path, errors="replace") as f:
+        for line in f:
+            if line.startswith("Time = "):
+                now = float(line.split()[2])
+            elif "Linear kinetic energy" in line and now is not None:
+                t.append(now)
+                ke.append(float(line.split()[-1]))
+    if not ke:
+        return []
+    ke = np.array(ke)
+    above = ke > factor*np.median(ke)
+    starts = np.flatnonzero(above & ~np.r_[False, above[:-1]])
+    return [t[i] for i in starts]

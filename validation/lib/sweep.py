@@ -6,7 +6,8 @@ validation/lib/sweepRun (run/<model>_U<U>/).
     sweep.py <runDir> <t0> <title> [label=U_mf ...] [ref:<label>=<U>:<M>[:<err>] ...]
 
 Writes results.dat (U, model, mean M, its standard deviation over the
-window, rows, end time, mean of each layer), results.md (the same as a
+window, rows, end time, the trend dM/dt over the window, mean of each
+layer), results.md (the same as a
 table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
 folder).  U_mf values are drawn as labelled vertical lines, reference
 values of M (e.g. a CFD-DEM run, with its own window) as black points.
@@ -55,28 +56,42 @@ def main():
         wl = L[:, 0] >= t0
         if not w.any():
             continue
+        # The trend over the window (least squares): a run still
+        # separating or re-mixing shows here, not in the mean
+        slope = np.polyfit(S[w, 0], S[w, 2], 1)[0] if w.sum() > 2 else np.nan
         rows.append(dict(model=model, U=U, case=d, S=S, L=L,
                          M=S[w, 2].mean(), sd=S[w, 2].std(), n=int(w.sum()),
-                         tEnd=S[-1, 0], prof=np.nanmean(L[wl, 2:], axis=0)))
+                         slope=slope, tEnd=S[-1, 0],
+                         prof=np.nanmean(L[wl, 2:], axis=0)))
     if not rows:
         raise SystemExit("no runs with rows after t = %g in %s" % (t0, run_dir))
     rows.sort(key=lambda r: (r["model"], r["U"]))
 
     with open("results.dat", "w") as f:
         f.write("# %s; window t >= %g s\n# U model M_mean M_std rows t_end"
+                " dM/dt(1/s, least squares over the window)"
                 " layer1..layerK (jetsam fraction, mean over the window)\n"
                 % (title, t0))
         for r in rows:
-            f.write("%g %s %.4f %.4f %d %g %s\n" % (
+            f.write("%g %s %.4f %.4f %d %g %.5f %s\n" % (
                 r["U"], r["model"], r["M"], r["sd"], r["n"], r["tEnd"],
-                " ".join("%.4f" % x for x in r["prof"])))
+                r["slope"], " ".join("%.4f" % x for x in r["prof"])))
     with open("results.md", "w") as f:
-        f.write("| U (m/s) | model | M (mean over t ≥ %g s) | std | end (s) | jetsam fraction, bottom → top layer |\n"
-                "|---|---|---|---|---|---|\n" % t0)
+        f.write("| U (m/s) | model | M (mean over t ≥ %g s) | std | dM/dt over the window (1/s) | end (s) | jetsam fraction, bottom → top layer |\n"
+                "|---|---|---|---|---|---|---|\n" % t0)
         for r in rows:
-            f.write("| %g | %s | %.3f | %.3f | %g | %s |\n" % (
-                r["U"], r["model"], r["M"], r["sd"], r["tEnd"],
+            f.write("| %g | %s | %.3f | %.3f | %+.4f | %g | %s |\n" % (
+                r["U"], r["model"], r["M"], r["sd"], r["slope"], r["tEnd"],
                 " ".join("%.2f" % x for x in r["prof"])))
+        bad = [(r, s.blowups(r["case"])) for r in rows]
+        bad = [(r, b) for r, b in bad if b]
+        if bad:
+            f.write("\n**Blow-ups** (the cloud's kinetic energy above 10⁶ × its"
+                    " median in one step: a cell over-packed and parcels were"
+                    " thrown out; the run went on; `segregationData.blowups`):"
+                    " %s. Rows after them are not of the same bed.\n" % "; ".join(
+                        "%s at U %g m/s at t = %s s" % (r["model"], r["U"],
+                        ", ".join("%.3g" % t for t in b)) for r, b in bad))
 
     import matplotlib
     matplotlib.use("Agg")
@@ -108,7 +123,7 @@ def main():
     plt.close(fig)
 
     Us = sorted(set(r["U"] for r in rows))
-    fig, axes = plt.subplots(1, len(Us), figsize=(3.6*len(Us), 3.4),
+    fig, axes = plt.subplots(1, len(Us), figsize=(max(3.6*len(Us), 6), 3.4),
                              sharey=True, squeeze=False)
     for ax, U in zip(axes[0], Us):
         for r in rows:
@@ -126,7 +141,7 @@ def main():
     fig.savefig("M_vs_t.png", dpi=110)
     plt.close(fig)
 
-    fig, axes = plt.subplots(1, len(Us), figsize=(3.2*len(Us), 3.6),
+    fig, axes = plt.subplots(1, len(Us), figsize=(max(3.2*len(Us), 6), 3.6),
                              sharey=True, squeeze=False)
     for ax, U in zip(axes[0], Us):
         for r in rows:
