@@ -54,13 +54,9 @@ def main(argv):
         prof = " ".join("%.2f" % x for x in last[2]) if last else "-"
         lines.append("| %s | %s | %s |" % (label, " | ".join(cells), prof))
         print(lines[-1])
-    bad = [(label, s.blowups(case)) for label, case in runs]
-    bad = [(label, b) for label, b in bad if b]
-    if bad:
-        lines += ["", "**Blow-ups** (the cloud's kinetic energy above 10⁶ × its "
-                  "median in one step; `segregationData.blowups`): " + "; ".join(
-                      "%s at t = %s s" % (label, ", ".join("%.4g" % t for t in b))
-                      for label, b in bad) + "."]
+    note = s.blowupNote(runs)
+    if note:
+        lines += ["", note]
     open(out, "w").write("\n".join(lines) + "\n")
 
 

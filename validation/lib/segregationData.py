@@ -104,3 +104,18 @@ def blowups(case, factor=1e6, log="log.blendedMPPICFoam"):
     above = ke > factor*np.median(ke)
     starts = np.flatnonzero(above & ~np.r_[False, above[:-1]])
     return [t[i] for i in starts]
+
+
+def blowupNote(runs):
+    """The markdown line under a results table that lists the blow-ups of
+    its runs, from (label, case) pairs; '' when there are none."""
+    bad = [(label, blowups(case)) for label, case in runs]
+    bad = [(label, b) for label, b in bad if b]
+    if not bad:
+        return ""
+    return ("**Blow-ups** (the cloud's kinetic energy above 10⁶ × its median"
+            " in one step: a cell over-packed and parcels were thrown out;"
+            " the run went on; `segregationData.blowups`): %s. Rows after"
+            " them are not of the same bed." % "; ".join(
+                "%s at t = %s s" % (label, ", ".join("%.4g" % t for t in b))
+                for label, b in bad))

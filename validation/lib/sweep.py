@@ -12,8 +12,9 @@ table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
 folder).  U_mf values are drawn as labelled vertical lines, reference
 values of M (e.g. a CFD-DEM run, with its own window) as black points.
 Only the runs of the models bam and stock count (run/ may hold others).  Runs still
-changing over the window show as a large standard deviation: see
-M_vs_t.png before reading M_vs_U.png as steady."""
+changing over the window show as a large standard deviation and in dM/dt:
+see M_vs_t.png before reading M_vs_U.png as steady.  Blow-ups of a run
+(segregationData.blowups) are listed under the table."""
 import glob
 import os
 import re
@@ -83,15 +84,10 @@ def main():
             f.write("| %g | %s | %.3f | %.3f | %+.4f | %g | %s |\n" % (
                 r["U"], r["model"], r["M"], r["sd"], r["slope"], r["tEnd"],
                 " ".join("%.2f" % x for x in r["prof"])))
-        bad = [(r, s.blowups(r["case"])) for r in rows]
-        bad = [(r, b) for r, b in bad if b]
-        if bad:
-            f.write("\n**Blow-ups** (the cloud's kinetic energy above 10⁶ × its"
-                    " median in one step: a cell over-packed and parcels were"
-                    " thrown out; the run went on; `segregationData.blowups`):"
-                    " %s. Rows after them are not of the same bed.\n" % "; ".join(
-                        "%s at U %g m/s at t = %s s" % (r["model"], r["U"],
-                        ", ".join("%.3g" % t for t in b)) for r, b in bad))
+        note = s.blowupNote([("%s at U %g m/s" % (r["model"], r["U"]), r["case"])
+                             for r in rows])
+        if note:
+            f.write("\n%s\n" % note)
 
     import matplotlib
     matplotlib.use("Agg")
