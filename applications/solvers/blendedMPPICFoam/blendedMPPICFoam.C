@@ -27,7 +27,9 @@ Description
     velocity increment that the blended acceleration packing model needs.
 
     With a stock packing model it gives MPPICFoam's results to the last
-    digit (test/stockIdentity).  The gas equations (createFields.H, UcEqn.H,
+    digit (test/stockIdentity).  It stops with a FatalError when a parcel
+    moves faster than maxParcelSpeed (m/s, in the cloud's solution
+    dictionary, default 1000): the cloud blew up (test/blowUpGuard).  The gas equations (createFields.H, UcEqn.H,
     pEqn.H, ...) are taken unchanged from $FOAM_SOLVERS/lagrangian/DPMFoam.
 
 \*---------------------------------------------------------------------------*/
@@ -38,6 +40,7 @@ Description
 #include "pimpleControl.H"
 
 #include "basicBlendedMPPICCloud.H"
+#include "readInRange.H"
 #define basicKinematicTypeCloud basicBlendedMPPICCloud
 
 int main(int argc, char *argv[])
@@ -67,6 +70,14 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
+    // Speed above which a parcel means the cloud blew up (checkParcelSpeed.H)
+    const scalar maxParcelSpeed =
+        readInRange
+        (
+            kinematicCloud.solution().dict(), "maxParcelSpeed", 1000,
+            allowedRange{0, 1e9, true, false}
+        );
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -84,6 +95,7 @@ int main(int argc, char *argv[])
 
         Info<< "Evolving " << kinematicCloud.name() << endl;
         kinematicCloud.evolve();
+        #include "checkParcelSpeed.H"
 
         // Update continuous phase volume fraction field
         alphac = max(1.0 - kinematicCloud.theta(), alphacMin);

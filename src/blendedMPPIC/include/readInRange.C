@@ -20,7 +20,7 @@ License
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-Foam::Ostream& Foam::operator<<(Ostream& os, const scalarRange& r)
+Foam::Ostream& Foam::operator<<(Ostream& os, const allowedRange& r)
 {
     os  << (r.lowerOpen ? "(" : "[") << r.lower << ", " << r.upper
         << (r.upperOpen ? ")" : "]");
@@ -38,7 +38,7 @@ scalar checked
     const dictionary& dict,
     const word& key,
     const scalar v,
-    const scalarRange& range,
+    const allowedRange& range,
     const string& note
 )
 {
@@ -61,7 +61,7 @@ Foam::scalar Foam::readInRange
 (
     const dictionary& dict,
     const word& key,
-    const scalarRange& range,
+    const allowedRange& range,
     const string& note
 )
 {
@@ -82,7 +82,7 @@ Foam::scalar Foam::readInRange
     const dictionary& dict,
     const word& key,
     const scalar deflt,
-    const scalarRange& range
+    const allowedRange& range
 )
 {
     return checked

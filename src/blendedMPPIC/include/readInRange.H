@@ -34,7 +34,7 @@ namespace Foam
 {
 
 //- An interval of allowed values, open or closed at each end
-struct scalarRange
+struct allowedRange
 {
     scalar lower;
     scalar upper;
@@ -49,14 +49,14 @@ struct scalarRange
 };
 
 //- Write as (a, b], [a, b) etc.
-Ostream& operator<<(Ostream& os, const scalarRange& r);
+Ostream& operator<<(Ostream& os, const allowedRange& r);
 
 //- A required keyword in the range; note is added to the messages
 scalar readInRange
 (
     const dictionary& dict,
     const word& key,
-    const scalarRange& range,
+    const allowedRange& range,
     const string& note = string()
 );
 
@@ -66,7 +66,7 @@ scalar readInRange
     const dictionary& dict,
     const word& key,
     const scalar deflt,
-    const scalarRange& range
+    const allowedRange& range
 );
 
 } // End namespace Foam

@@ -63,7 +63,7 @@ Foam::scalar Foam::BlendingFunction::readInRange
     (
         dict_,
         key,
-        scalarRange{lower, upper, lowerOpen, upperOpen},
+        allowedRange{lower, upper, lowerOpen, upperOpen},
         "(alphaPacked = " + Foam::name(alphaPacked_) + ")"
     );
 }
