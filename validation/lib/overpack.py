@@ -3,6 +3,8 @@ steps of a case on a uniform hex mesh (blockMesh, one block).
 
     overpack.py CASE X0,Y0,Z0 DX,DY,DZ [T ...] > overpack.md
 
+(with test/lib on PYTHONPATH, as test/lib/testFunctions sets it)
+
 X0.. is the mesh's lower corner and DX.. its cell size (m); T the time
 folders to read (default: all that hold lagrangian/kinematicCloud).  The
 steps are dumped by adding to system/controlDict, for a window before the
@@ -35,36 +37,24 @@ import sys
 
 import numpy as np
 
+import foamio  # test/lib
+
 SHEET = 1e-5  # m: "on a face"
 
 
-def _list(path, vector):
-    txt = open(path).read()
-    body = txt.split("* //", 1)[-1]
-    m = re.search(r"\n(\d+)\s*\{(.*?)\}", body)
-    if m:  # a uniform list, N{value}
-        v = np.array([float(x) for x in m.group(2).strip("() ").split()])
-        return np.tile(v, (int(m.group(1)), 1)) if vector else np.full(int(m.group(1)), v[0])
-    if vector:
-        rows = re.findall(r"\(([-0-9.eE+ ]+)\)", txt.split("\n(", 1)[1])
-        return np.array([[float(x) for x in r.split()] for r in rows])
-    m = re.search(r"\n(\d+)\n\(\n(.*?)\n\)", txt, re.S)
-    return np.array([float(x) for x in m.group(2).split()])
-
-
 def parcels(case, t):
+    """The parcels at time t: position and cell (the positions file, which
+    foamio does not read: each entry is (x y z) cell), and their fields."""
     d = os.path.join(case, t, "lagrangian", "kinematicCloud")
     txt = open(os.path.join(d, "positions")).read()
     rows = re.findall(r"\(([-0-9.eE+ ]+)\)\s+(\d+)", txt)
+    p = foamio.read_cloud(case, t, ("origId", "origProcId", "typeId",
+                                    "nParticle", "d", "U"))
     return dict(
         x=np.array([[float(v) for v in r.split()] for r, _ in rows]),
         cell=np.array([int(c) for _, c in rows]),
-        id=_list(os.path.join(d, "origId"), False).astype(int),
-        proc=_list(os.path.join(d, "origProcId"), False).astype(int),
-        type=_list(os.path.join(d, "typeId"), False).astype(int),
-        vol=_list(os.path.join(d, "nParticle"), False)
-        * np.pi/6*_list(os.path.join(d, "d"), False)**3,
-        U=_list(os.path.join(d, "U"), True))
+        id=p["origId"].astype(int), proc=p["origProcId"].astype(int),
+        type=p["typeId"], vol=p["nParticle"]*np.pi/6*p["d"]**3, U=p["U"])
 
 
 def face_distance(x, x0, dx, n):

@@ -29,8 +29,9 @@ Description
     With a stock packing model it gives MPPICFoam's results to the last
     digit (test/stockIdentity).  It stops with a FatalError when a parcel
     moves faster than maxParcelSpeed (m/s, in the cloud's solution
-    dictionary, default 1000): the cloud blew up (test/blowUpGuard).  The gas equations (createFields.H, UcEqn.H,
-    pEqn.H, ...) are taken unchanged from $FOAM_SOLVERS/lagrangian/DPMFoam.
+    dictionary, default 1000): the cloud blew up (test/blowUpGuard).  The
+    gas equations (createFields.H, UcEqn.H, pEqn.H, ...) are taken
+    unchanged from $FOAM_SOLVERS/lagrangian/DPMFoam.
 
 \*---------------------------------------------------------------------------*/
 
@@ -71,11 +72,13 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
 
     // Speed above which a parcel means the cloud blew up (checkParcelSpeed.H)
+    const scalar maxParcelSpeedDefault = 1000;
+    const allowedRange maxParcelSpeedRange{0, 1e9, true, false};
     const scalar maxParcelSpeed =
         readInRange
         (
-            kinematicCloud.solution().dict(), "maxParcelSpeed", 1000,
-            allowedRange{0, 1e9, true, false}
+            kinematicCloud.solution().dict(), "maxParcelSpeed",
+            maxParcelSpeedDefault, maxParcelSpeedRange
         );
 
     Info<< "\nStarting time loop\n" << endl;

@@ -32,8 +32,9 @@
             << runTime.timeName() << " s: a parcel moves at " << speed
             << " m/s, above maxParcelSpeed = " << maxParcelSpeed
             << " m/s (solution dictionary of constant/"
-            << kinematicCloud.name() << "Properties, range (0, 1e9],"
-            << " default 1000); its cell holds particle volume fraction "
+            << kinematicCloud.name() << "Properties, range "
+            << maxParcelSpeedRange << ", default " << maxParcelSpeedDefault
+            << "); its cell holds particle volume fraction "
             << thetaAt << ", the cloud's maximum "
             << gMax(theta.primitiveField())
             << ".  The usual cause: a cell over-packed and the contact"
