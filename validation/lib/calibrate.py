@@ -97,7 +97,7 @@ def main():
         mark = " **fit**" if n == best else ""
         A = a2.get(n)
         out.append("| %s%s | %s | %s | %s | %s |" % (
-            n, mark, "%.2f -> %.2f" % rp if rp else "phi = 0", " | ".join(cells),
+            n, mark, "%s -> %s" % tuple("%.2f" % x if round(x, 2) == x else "%g" % x for x in rp) if rp else "phi = 0", " | ".join(cells),
             "%.3f" % score[n] if n in score else "-",
             "%.3f (%.3f): %s" % (A["drift"], A["tol"], "passes" if A["drift"] <= A["tol"] else "FAILS")
             if A else "-"))

@@ -106,16 +106,30 @@ def blowups(case, factor=1e6, log="log.blendedMPPICFoam"):
     return [t[i] for i in starts]
 
 
+def stoppedByGuard(case, log="log.blendedMPPICFoam"):
+    """Whether the solver's maxParcelSpeed guard stopped the run."""
+    path = os.path.join(case, log)
+    if not os.path.isfile(path):
+        return False
+    with open(path, errors="replace") as f:
+        return any("above maxParcelSpeed" in line for line in f)
+
+
 def blowupNote(runs):
     """The markdown line under a results table that lists the blow-ups of
-    its runs, from (label, case) pairs; '' when there are none."""
-    bad = [(label, blowups(case)) for label, case in runs]
-    bad = [(label, b) for label, b in bad if b]
+    its runs, from (label, case) pairs, and for each run whether it went on
+    (runs made before the solver had its maxParcelSpeed guard) or the guard
+    stopped it; '' when there are none."""
+    bad = [(label, blowups(case), case) for label, case in runs]
+    bad = [(label, b, case) for label, b, case in bad if b]
     if not bad:
         return ""
     return ("**Blow-ups** (the cloud's kinetic energy above 10⁶ × its median"
             " in one step: a cell over-packed and parcels were thrown out;"
-            " the run went on; `segregationData.blowups`): %s. Rows after"
+            " `segregationData.blowups`): %s. Rows after"
             " them are not of the same bed." % "; ".join(
-                "%s at t = %s s" % (label, ", ".join("%.4g" % t for t in b))
-                for label, b in bad))
+                "%s at t = %s s (%s)" % (
+                    label, ", ".join("%.4g" % t for t in b),
+                    "stopped there by the solver's maxParcelSpeed guard"
+                    if stoppedByGuard(case) else "the run went on")
+                for label, b, case in bad))
