@@ -57,8 +57,9 @@ def main():
         r["prof"] = np.sqrt(np.mean((r["profile"] - R["profile"])**2))
         runs.setdefault(name, {})[U] = r
     Us = sorted(refs, key=float)
-    names = sorted(runs, key=lambda n: (n != "stock", n))
-    full = [n for n in names if all(U in runs[n] for U in Us)]
+    # a run that stopped at every velocity is listed too, as stopped
+    names = sorted(set(runs) | set(stopped), key=lambda n: (n != "stock", n))
+    full = [n for n in names if all(U in runs.get(n, {}) for U in Us)]
     if not full:
         sys.exit("calibrate.py: no run has every velocity %s" % Us)
     score = {n: np.mean([runs[n][U]["prof"] for U in Us]) for n in full}
@@ -87,7 +88,7 @@ def main():
         rp = ramp(n)
         cells = []
         for U in Us:
-            r = runs[n].get(U)
+            r = runs.get(n, {}).get(U)
             if r:
                 cells += ["%.3f ± %.3f (%+.3f)" % (r["M"], r["se"], r["dM"]), "%.3f" % r["prof"]]
             elif U in stopped.get(n, {}):

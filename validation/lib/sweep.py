@@ -44,7 +44,7 @@ def main():
             label, v = x[4:].split("=", 1)
             v = [float(y) for y in v.split(":")]
             refs.append((label, v[0], v[1], v[2] if len(v) > 2 else 0.0))
-    rows = []
+    rows, early = [], []
     for model, U, d in runs(run_dir):
         if model not in ("bam", "stock"):
             continue
@@ -56,6 +56,7 @@ def main():
         w = S[:, 0] >= t0
         wl = L[:, 0] >= t0
         if not w.any():
+            early.append((model, U, d, S[-1, 0]))
             continue
         # The trend over the window (least squares): a run still
         # separating or re-mixing shows here, not in the mean
@@ -85,9 +86,13 @@ def main():
                 r["U"], r["model"], r["M"], r["sd"], r["slope"], r["tEnd"],
                 " ".join("%.2f" % x for x in r["prof"])))
         note = s.blowupNote([("%s at U %g m/s" % (r["model"], r["U"]), r["case"])
-                             for r in rows])
+                             for r in rows] +
+                            [("%s at U %g m/s" % (m, U), d) for m, U, d, _ in early])
         if note:
             f.write("\n%s\n" % note)
+        if early:
+            f.write("\nLeft out, no rows at t ≥ %g s: %s.\n" % (t0, "; ".join(
+                "%s at U %g m/s (ended at %.4g s)" % (m, U, tEnd) for m, U, d, tEnd in early)))
 
     import matplotlib
     matplotlib.use("Agg")
