@@ -4,13 +4,16 @@ index and layer profile over a steady window, from the runs of
 validation/lib/sweepRun (run/<model>_U<U>/).
 
     sweep.py <runDir> <t0> <title> [label=U_mf ...] [ref:<label>=<U>:<M>[:<err>] ...]
+             [also:<label>=<results.dat>:<model> ...]
 
 Writes results.dat (U, model, mean M, its standard deviation over the
 window, rows, end time, the trend dM/dt over the window, mean of each
 layer), results.md (the same as a
 table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
 folder).  U_mf values are drawn as labelled vertical lines, reference
-values of M (e.g. a CFD-DEM run, with its own window) as black points.
+values of M (e.g. a CFD-DEM run, with its own window) as black points,
+another sweep's curve of one model (its results.dat; e.g. BAM on another
+ramp) dashed in M_vs_U.png.
 Only the runs of the models bam and stock count (run/ may hold others).  Runs still
 changing over the window show as a large standard deviation and in dM/dt:
 see M_vs_t.png before reading M_vs_U.png as steady.  Blow-ups of a run
@@ -37,9 +40,15 @@ def runs(run_dir):
 def main():
     run_dir, t0, title = sys.argv[1], float(sys.argv[2]), sys.argv[3]
     umf = [(x.split("=")[0], float(x.split("=")[-1])) for x in sys.argv[4:]
-           if not x.startswith("ref:")]
-    refs = []
+           if not x.startswith(("ref:", "also:"))]
+    refs, also = [], []
     for x in sys.argv[4:]:
+        if x.startswith("also:"):
+            label, v = x[5:].split("=", 1)
+            path, model = v.rsplit(":", 1)
+            D = [l.split() for l in open(path) if not l.startswith("#")]
+            D = sorted((float(d[0]), float(d[2]), float(d[3])) for d in D if d[1] == model)
+            also.append((label, model, np.array(D)))
         if x.startswith("ref:"):
             label, v = x[4:].split("=", 1)
             v = [float(y) for y in v.split(":")]
@@ -106,6 +115,9 @@ def main():
         ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
                     yerr=[r["sd"] for r in R], marker="o", capsize=3,
                     color=colour[m], label=m)
+    for label, m, D in also:
+        ax.errorbar(D[:, 0], D[:, 1], yerr=D[:, 2], marker="o", mfc="none", ls="--",
+                    capsize=3, color=colour.get(m, "C7"), alpha=0.7, label=label)
     for k, (label, u, M, err) in enumerate(refs):
         ax.errorbar([u], [M], yerr=[err], marker="sDv^"[k % 4], color="k", ls="none",
                     capsize=3, label=label)

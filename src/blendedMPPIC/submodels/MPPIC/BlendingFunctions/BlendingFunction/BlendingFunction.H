@@ -38,8 +38,8 @@ Usage
     blendingFunction
     {
         type        smoothStep;     // linear | smoothStep | power | table
-        theta1      0.35;           // linear, smoothStep: phi = 0 below
-        theta2      0.55;           // linear, smoothStep: phi = 1 above
+        theta1      0.40;           // linear, smoothStep: phi = 0 below
+        theta2      0.575;          // linear, smoothStep: phi = 1 above
     }
     \endverbatim
 

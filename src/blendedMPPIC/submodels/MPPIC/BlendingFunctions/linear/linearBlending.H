@@ -24,8 +24,8 @@ Usage
     blendingFunction
     {
         type        linear;
-        theta1      0.35;       // [0, alphaPacked), below theta2
-        theta2      0.55;       // (0, alphaPacked]
+        theta1      0.40;       // [0, alphaPacked), below theta2
+        theta2      0.575;      // (0, alphaPacked]
     }
     \endverbatim
 

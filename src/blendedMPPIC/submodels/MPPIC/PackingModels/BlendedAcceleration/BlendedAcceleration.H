@@ -115,8 +115,8 @@ Usage
         blendingFunction
         {
             type        smoothStep;     // linear | smoothStep | power | table
-            theta1      0.35;
-            theta2      0.55;
+            theta1      0.40;           // the tutorials': fitted on scene 1
+            theta2      0.575;          // (validation/README.md, Calibration)
         }
     }
     \endverbatim
