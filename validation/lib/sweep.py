@@ -109,7 +109,7 @@ def main():
     models = sorted(set(r["model"] for r in rows))
     colour = {m: c for m, c in zip(models, ("C0", "C3", "C2", "C1"))}
 
-    fig, ax = plt.subplots(figsize=(5.5, 4))
+    fig, ax = plt.subplots(figsize=(8, 4))
     for m in models:
         R = [r for r in rows if r["model"] == m]
         ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
@@ -130,7 +130,8 @@ def main():
     # room for every point and its bar (M above 1: the jetsam up)
     ax.set_ylim(0, max([1.15] + [r["M"] + r["sd"] + 0.05 for r in rows]))
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    # outside the axes: inside it hid the U_mf labels at the bottom
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
     fig.savefig("M_vs_U.png", dpi=110)
