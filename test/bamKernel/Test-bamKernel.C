@@ -42,27 +42,9 @@ Description
 #include "IOstreams.H"
 #include "SquareMatrix.H"
 
+#include "testChecks.H"
+
 using namespace Foam;
-
-// machine epsilon: the unit of the round-off tolerances below
-static const scalar eps = std::numeric_limits<scalar>::epsilon();
-
-static label nFail = 0;
-static label nCheck = 0;
-
-static void check
-(
-    const bool ok,
-    const string& what,
-    const scalar value,
-    const scalar tol
-)
-{
-    ++nCheck;
-    if (!ok) ++nFail;
-    Info<< (ok ? "  ok    " : "  FAIL  ") << what.c_str() << ": "
-        << value << " (tolerance " << tol << ")" << endl;
-}
 
 
 // Solve A x = b by Gaussian elimination with partial pivoting (n small)
@@ -457,10 +439,7 @@ int main(int argc, char *argv[])
     testRandom();
     testPackedDamping();
 
-    Info<< nl << (nCheck - nFail) << " of " << nCheck << " checks passed"
-        << endl;
-
-    return nFail ? 1 : 0;
+    return checksDone();
 }
 
 

@@ -9,7 +9,8 @@ Keys (defaults in DEFAULTS): box (Lx Ly Lz, m), cells (nx ny nz), nu, rhoc,
 Uin (superficial gas velocity through the bottom, 0: closed bottom),
 coupled, dt, steps, write (every N steps), drag, gravity, packing (a
 preset name or 'file:<path>' with the packingModel entries), damping,
-isotropy, averaging, packedDamping (on | off, for the bam-* presets), rho
+isotropy, averaging, packedDamping and faceCrossingLimit (on | off, for the
+bam-* presets), rho
 (particle density), seed, and per type i = 0, 1, ...:
 d<i> (diameter), n<i> (parcels), np<i> (nParticle), z<i> (zmin zmax of the
 region, m), with the parcels placed uniformly at random (seeded) in it,
@@ -29,7 +30,7 @@ DEFAULTS = dict(
     gravity="true", packing="stockExplicit", damping="none", isotropy="none",
     averaging="basic", rho="2500", seed="1", alphaPacked="0.65", pSolid="10.0", eps="1.0e-7", applyGravity="false", tsm="nonEquilibrium", edamp="0.9",
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
-    topInteraction="rebound", e="0.97", packedDamping="off",
+    topInteraction="rebound", e="0.97", packedDamping="off", faceCrossingLimit="off",
 )
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -120,11 +121,12 @@ def packing_entries(p):
     {
         scheme          %s;
         packedDamping   %s;
+        faceCrossingLimit %s;
         packingModel    %s;
 %s        %s
         blendingFunction { %s }
     }
-""" % (scheme, p["packedDamping"], inner, extra, inner_coeffs, blend)
+""" % (scheme, p["packedDamping"], p["faceCrossingLimit"], inner, extra, inner_coeffs, blend)
 
 
 def write(case, rel, cls, text):

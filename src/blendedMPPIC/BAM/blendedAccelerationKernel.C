@@ -85,6 +85,20 @@ scalarList cellMass
 } // End namespace Foam
 
 
+Foam::List<Foam::vector> Foam::BAM::cellMean
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const UList<vector>& value
+)
+{
+    List<vector> mean;
+    cellMassMean(nCells, cellOf, mass, cellMass(nCells, cellOf, mass), value, mean);
+    return mean;
+}
+
+
 void Foam::BAM::splitCorrection
 (
     const label nCells,

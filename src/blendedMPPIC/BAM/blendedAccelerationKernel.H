@@ -115,6 +115,17 @@ void packedDamping
     UList<vector>& correction       // in/out: velocity correction
 );
 
+
+//- Mass-weighted mean over each cell of a parcel vector (zero in cells
+//  without parcels)
+List<vector> cellMean
+(
+    const label nCells,
+    const labelUList& cellOf,       // cell of each parcel
+    const scalarUList& mass,        // mass of each parcel (nParticle*m)
+    const UList<vector>& value
+);
+
 } // End namespace BAM
 } // End namespace Foam
 

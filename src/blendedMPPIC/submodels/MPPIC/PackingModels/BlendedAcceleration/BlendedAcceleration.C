@@ -18,6 +18,8 @@ License
 #include "BlendedAcceleration.H"
 #include "IOmanip.H"
 #include "blendedAccelerationKernel.H"
+#include "faceCrossingLimit.H"
+#include "surfaceFields.H"
 #include "zeroGradientFvPatchFields.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -124,21 +126,40 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::readScheme
 
 
 template<class CloudType>
-bool Foam::PackingModels::BlendedAcceleration<CloudType>::readPackedDamping
+bool Foam::PackingModels::BlendedAcceleration<CloudType>::readSwitch
 (
-    const dictionary& coeffs
+    const dictionary& coeffs,
+    const word& key
 )
 {
-    const word value(coeffs.lookupOrDefault<word>("packedDamping", "off"));
+    const word value(coeffs.lookupOrDefault<word>(key, "off"));
     const Switch s(value, true);
     if (!s.valid())
     {
         FatalIOErrorInFunction(coeffs)
-            << "packedDamping " << value << " in " << coeffs.name()
+            << key << " " << value << " in " << coeffs.name()
             << " is not a switch; allowed on, off (default off)"
             << exit(FatalIOError);
     }
     return s;
+}
+
+
+template<class CloudType>
+bool Foam::PackingModels::BlendedAcceleration<CloudType>::readFaceLimit
+(
+    const dictionary& coeffs
+)
+{
+    const bool on = readSwitch(coeffs, "faceCrossingLimit");
+    if (on && innerType(coeffs) != "implicit")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "faceCrossingLimit on in " << coeffs.name()
+            << " needs the face fluxes of the inner packingModel implicit,"
+            << " not " << innerType(coeffs) << exit(FatalIOError);
+    }
+    return on;
 }
 
 
@@ -279,7 +300,8 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     PackingModel<CloudType>(owner),
     coeffs_(coeffsDict(dict)),
     scheme_(readScheme(coeffs_)),
-    packedDamping_(readPackedDamping(coeffs_)),
+    packedDamping_(readSwitch(coeffs_, "packedDamping")),
+    faceLimit_(readFaceLimit(coeffs_)),
     inner_(newInner(coeffs_, owner)),
     blending_(),
     theta_
@@ -316,6 +338,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     Info<< "    Blended acceleration: scheme " << schemeNames[scheme_]
         << ", inner packing model " << inner_->type()
         << ", packed damping " << (packedDamping_ ? "on" : "off")
+        << ", face crossing limit " << (faceLimit_ ? "on" : "off")
         << ", phi ";
     blending_->info(Info);
     Info<< endl;
@@ -339,7 +362,13 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::clone() const
 
 template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::parcelArrays::
-setSize(const label n, const bool drag, const bool implicit)
+setSize
+(
+    const label n,
+    const bool drag,
+    const bool implicit,
+    const bool limit
+)
 {
     // DynamicLists: reallocated only when the cloud outgrows them (a step
     // that allocated them anew page-faulted on every one: 6 % of a step
@@ -358,6 +387,11 @@ setSize(const label n, const bool drag, const bool implicit)
     {
         u0.setSize(n);
         dUA.setSize(n);
+    }
+    if (limit)
+    {
+        x.setSize(n);
+        vol.setSize(n);
     }
 }
 
@@ -386,7 +420,7 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     const bool drag = needsDrag();
 
     parcelArrays& w = work_;
-    w.setSize(n, drag, implicit);
+    w.setSize(n, drag, implicit, faceLimit_);
 
     scalarField& theta = theta_.primitiveFieldRef();
     theta = Zero;
@@ -415,6 +449,11 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
         w.inner[i] = inner_->velocityCorrection(p, dt);
         w.dU[i] = p.dUForce();
         theta[w.cell[i]] += p.nParticle()*p.volume();
+        if (faceLimit_)
+        {
+            w.x[i] = p.position();
+            w.vol[i] = p.nParticle()*p.volume();
+        }
         if (drag)
         {
             w.DDt[i] = p.DDt();
@@ -475,6 +514,34 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
             w.U[i] += w.corr[i];
         }
         BAM::packedDamping(nCells, w.cell, w.mass, w.DDt, w.U, phi, w.corr);
+    }
+
+    if (faceLimit_)
+    {
+        // The blend's part of the correction moves a cell as a whole
+        const List<vector> Ubulk
+        (
+            BAM::cellMean(nCells, w.cell, w.mass, w.corr)
+        );
+        forAll(w.corr, i)
+        {
+            w.corr[i] += w.inner[i];
+            w.inner[i] = Zero;
+        }
+        const word name(cloud.name() + ":phiCorrect");
+        if (!mesh.foundObject<surfaceScalarField>(name))
+        {
+            FatalErrorInFunction
+                << "faceCrossingLimit: the inner implicit model's " << name
+                << " is not on the mesh" << exit(FatalError);
+        }
+        const label nHeld = BAM::limitFaceCrossing
+        (
+            mesh, w.cell, w.x, w.vol, theta,
+            mesh.lookupObject<surfaceScalarField>(name), Ubulk, dt, w.corr
+        );
+        Info<< "    Blended acceleration: face crossing limit held back "
+            << returnReduce(nHeld, sumOp<label>()) << " parcels" << endl;
     }
 
     i = 0;

@@ -43,6 +43,13 @@ Description
     carries the sub-cell structure that keeps a bed from over-packing, and
     the implicit model's is the same for all particles at a location
     already (blending it too let a packed bed over-pack to theta = 1.4).
+    Option faceCrossingLimit (inner implicit model only, default off): in
+    the correction pass no more particle volume crosses a cell face than
+    the correction's face flux carries, theta phi dt (BAM::limitFaceCrossing):
+    parcels gather in sheets on cell faces, and v1912's correction carries
+    a sheet across its face whole, over-packing the next cell; those
+    events moved a settled binary sediment (README, A3).  On in the
+    settling column tutorial.
     v1912's explicit model is refused as the inner one: it corrects a parcel
     only when it moves towards denser packing relative to the local mean,
     the blend takes those relative velocities away, and a packed bed then
@@ -92,6 +99,9 @@ Usage
         scheme          implicit;       // split | implicit
         packedDamping   off;            // on: damp relative velocities
                                         // where phi = 1 (default off)
+        faceCrossingLimit off;          // on: no more volume across a face
+                                        // than its correction flux carries
+                                        // (default off; inner implicit)
 
         packingModel    implicit;       // inner contact-stress model:
                                         // implicit | none (not explicit:
@@ -176,6 +186,9 @@ private:
         //- Damp relative velocities where phi = 1 (packedDamping)
         const bool packedDamping_;
 
+        //- Limit the volume crossing a face (faceCrossingLimit)
+        const bool faceLimit_;
+
         //- The inner packing model (contact stress)
         autoPtr<PackingModel<CloudType>> inner_;
 
@@ -194,10 +207,18 @@ private:
             DynamicList<label> cell;
             DynamicList<scalar> mass, DDt;
             DynamicList<vector> inner, dU, corr, U, u0, dUA;
+            DynamicList<point> x;
+            DynamicList<scalar> vol;
 
             //- n entries; DDt and U only when drag, u0 and dUA only
-            //  when implicit
-            void setSize(const label n, const bool drag, const bool implicit);
+            //  when implicit, x and vol only when limit
+            void setSize
+            (
+                const label n,
+                const bool drag,
+                const bool implicit,
+                const bool limit
+            );
         };
 
         parcelArrays work_;
@@ -221,8 +242,11 @@ private:
         //- Close pack of the inner model's particle stress model
         static scalar alphaPacked(const dictionary& coeffs);
 
-        //- packedDamping, a switch (default off)
-        static bool readPackedDamping(const dictionary& coeffs);
+        //- A switch (default off), with a clear error when not one
+        static bool readSwitch(const dictionary& coeffs, const word& key);
+
+        //- faceCrossingLimit, refused without the inner implicit model
+        static bool readFaceLimit(const dictionary& coeffs);
 
         //- The implicit scheme and the packed damping need each parcel's
         //  drag coefficient over the step (recorded in the linear track)
