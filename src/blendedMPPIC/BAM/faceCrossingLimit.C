@@ -40,9 +40,21 @@ Foam::label Foam::BAM::limitFaceCrossing
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     const label nInternal = mesh.nInternalFaces();
 
-    // Outward flux of the face from cell c; false for faces left to the
-    // tracking (walls, empty, symmetry)
-    auto outFlux = [&](const label f, const label c, scalar& out)
+    // Faces limited here: inner and coupled; the others (walls, empty,
+    // symmetry) are left to the tracking
+    auto limited = [&](const label f)
+    {
+        return f < nInternal || patches[patches.whichPatch(f)].coupled();
+    };
+
+    // Unit normal of face f out of cell c
+    auto outNormal = [&](const label f, const label c)
+    {
+        return (own[f] == c ? Sf[f] : -Sf[f])/mag(Sf[f]);
+    };
+
+    // Outward volume flux of a limited face f from cell c
+    auto outFlux = [&](const label f, const label c)
     {
         scalar value;
         if (f < nInternal)
@@ -52,14 +64,9 @@ Foam::label Foam::BAM::limitFaceCrossing
         else
         {
             const label patchi = patches.whichPatch(f);
-            if (!patches[patchi].coupled())
-            {
-                return false;
-            }
             value = phi.boundaryField()[patchi][f - patches[patchi].start()];
         }
-        out = (own[f] == c ? value : -value);
-        return true;
+        return (own[f] == c ? value : -value);
     };
 
     // Each leaving parcel: its exit face and the fraction of its
@@ -73,7 +80,7 @@ Foam::label Foam::BAM::limitFaceCrossing
         const vector d = U[p]*dt;
         for (const label f : cells[c])
         {
-            const vector n = (own[f] == c ? Sf[f] : -Sf[f])/mag(Sf[f]);
+            const vector n = outNormal(f, c);
             const scalar a = n & (Cf[f] - x[p]);
             const scalar b = n & d;
             if (b > max(a, 0) && a/b < reach[p])
@@ -82,8 +89,7 @@ Foam::label Foam::BAM::limitFaceCrossing
                 exitFace[p] = f;
             }
         }
-        scalar out;
-        if (exitFace[p] != -1 && outFlux(exitFace[p], c, out))
+        if (exitFace[p] != -1 && limited(exitFace[p]))
         {
             ++nLeaving;
         }
@@ -122,10 +128,8 @@ Foam::label Foam::BAM::limitFaceCrossing
         const label c = cellOf[p];
         const label f = exitFace[p];
         scalar& done = through[2*f + (own[f] == c ? 0 : 1)];
-        const vector n = (own[f] == c ? Sf[f] : -Sf[f])/mag(Sf[f]);
-        scalar out = 0;
-        outFlux(f, c, out);
-        out += (Ubulk[c] & n)*mag(Sf[f]);
+        const vector n = outNormal(f, c);
+        const scalar out = outFlux(f, c) + (Ubulk[c] & n)*mag(Sf[f]);
         const scalar allowed = theta[c]*max(out, 0)*dt;
 
         if

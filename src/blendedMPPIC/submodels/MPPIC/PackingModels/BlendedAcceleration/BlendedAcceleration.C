@@ -448,11 +448,12 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
         w.mass[i] = p.nParticle()*p.mass();
         w.inner[i] = inner_->velocityCorrection(p, dt);
         w.dU[i] = p.dUForce();
-        theta[w.cell[i]] += p.nParticle()*p.volume();
+        const scalar vol = p.nParticle()*p.volume();
+        theta[w.cell[i]] += vol;
         if (faceLimit_)
         {
             w.x[i] = p.position();
-            w.vol[i] = p.nParticle()*p.volume();
+            w.vol[i] = vol;
         }
         if (drag)
         {
