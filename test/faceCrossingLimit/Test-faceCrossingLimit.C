@@ -17,7 +17,7 @@ Application
     Test-faceCrossingLimit
 
 Description
-    Verification of BAM::limitFaceCrossing on two stacked 10 x 10 x 2 mm
+    Verification of limitFaceCrossing on two stacked 10 x 10 x 2 mm
     cells (case/, inner face at z = 2 mm, walls around).  In cell 0 a
     sheet of 10 parcels of 1e-11 m^3 lies below the inner face at
     distances 5e-8 ... 5e-7 m, each with a correction of 1 cm/s up and
@@ -105,7 +105,7 @@ int main(int argc, char *argv[])
         phi[innerFace] = up*flux*A;
         const List<vector> Ubulk({bulk, Zero});
         const label nHeld =
-            BAM::limitFaceCrossing
+            limitFaceCrossing
             (
                 mesh, cellOf, x0, vol, theta, phi, Ubulk, dt, u
             );
@@ -137,7 +137,7 @@ int main(int argc, char *argv[])
         List<vector> u(U);
         phi[innerFace] = up*w*A;
         const label nHeld =
-            BAM::limitFaceCrossing
+            limitFaceCrossing
             (
                 mesh, cellOf, x, vol, theta, phi, List<vector>(2, Zero), dt, u
             );

@@ -12,7 +12,7 @@ v(dt) is closer to the exact solution than a quarter of the dt/2 error
 import os
 import sys
 import numpy as np
-import foamio
+from blendedMPPIC import foamio
 
 
 def type_means(case, time):

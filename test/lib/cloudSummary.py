@@ -4,7 +4,7 @@ one time:  cloudSummary.py <case> <time> [cloud]"""
 import sys
 import os
 import numpy as np
-import foamio
+from blendedMPPIC import foamio
 
 case, time = sys.argv[1], sys.argv[2]
 cloud = sys.argv[3] if len(sys.argv) > 3 else "kinematicCloud"

@@ -9,7 +9,7 @@ Exit status 1 when either difference exceeds tol."""
 import os
 import sys
 import numpy as np
-import foamio
+from blendedMPPIC import foamio
 
 
 def load(case, time):

@@ -10,7 +10,7 @@ conserved), and the round-off bound N eps sum |n m U|."""
 import os
 import sys
 import numpy as np
-import foamio
+from blendedMPPIC import foamio
 
 
 def totals(case, time):

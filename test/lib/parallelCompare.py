@@ -11,7 +11,7 @@ a check fails."""
 import os
 import sys
 import numpy as np
-import foamio
+from blendedMPPIC import foamio
 
 
 def types(case, time):

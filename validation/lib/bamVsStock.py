@@ -8,7 +8,7 @@ Prints one line per run (segregationData.describe) and writes the PNG:
 the jetsam fraction of each layer over time, one panel per run, and M."""
 import sys
 
-import segregationData as s
+from blendedMPPIC import segregationData as s
 
 
 def main():

@@ -22,7 +22,7 @@ import sys
 import numpy as np
 
 import compareRuns as cr
-import segregationData as sd
+from blendedMPPIC import segregationData as sd
 from speedAccuracy import blockError
 
 

@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-import segregationData as s
+from blendedMPPIC import segregationData as s
 
 
 def summarise(label, case, t0, t1=float("inf")):

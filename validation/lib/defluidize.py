@@ -22,7 +22,7 @@ import sys
 
 import numpy as np
 
-import segregationData as sd
+from blendedMPPIC import segregationData as sd
 
 G = 9.81
 

@@ -4,16 +4,17 @@ index and layer profile over a steady window, from the runs of
 validation/lib/sweepRun (run/<model>_U<U>/).
 
     sweep.py <runDir> <t0> <title> [label=U_mf ...] [ref:<label>=<U>:<M>[:<err>] ...]
-             [also:<label>=<results.dat>:<model> ...]
+    sweep.py -table <results.dat> <title> [label=U_mf ...] [ref:...]
+
 
 Writes results.dat (U, model, mean M, its standard deviation over the
 window, rows, end time, the trend dM/dt over the window, mean of each
 layer), results.md (the same as a
 table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
 folder).  U_mf values are drawn as labelled vertical lines, reference
-values of M (e.g. a CFD-DEM run, with its own window) as black points,
-another sweep's curve of one model (its results.dat; e.g. BAM on another
-ramp) dashed in M_vs_U.png.
+values of M (e.g. a CFD-DEM run, with its own window) as black points.
+-table: only M_vs_U.png, drawn again from a committed results.dat (its
+runs need not be there).
 Only the runs of the models bam and stock count (run/ may hold others).  Runs still
 changing over the window show as a large standard deviation and in dM/dt:
 see M_vs_t.png before reading M_vs_U.png as steady.  Blow-ups of a run
@@ -25,7 +26,7 @@ import sys
 
 import numpy as np
 
-import segregationData as s
+from blendedMPPIC import segregationData as s
 
 
 def runs(run_dir):
@@ -37,22 +38,66 @@ def runs(run_dir):
     return out
 
 
-def main():
-    run_dir, t0, title = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-    umf = [(x.split("=")[0], float(x.split("=")[-1])) for x in sys.argv[4:]
-           if not x.startswith(("ref:", "also:"))]
-    refs, also = [], []
-    for x in sys.argv[4:]:
-        if x.startswith("also:"):
-            label, v = x[5:].split("=", 1)
-            path, model = v.rsplit(":", 1)
-            D = [l.split() for l in open(path) if not l.startswith("#")]
-            D = sorted((float(d[0]), float(d[2]), float(d[3])) for d in D if d[1] == model)
-            also.append((label, model, np.array(D)))
+def marks(args):
+    """The U_mf lines (label=U) and the reference points (ref:label=U:M[:err])."""
+    umf = [(x.split("=")[0], float(x.split("=")[-1])) for x in args
+           if not x.startswith("ref:")]
+    refs = []
+    for x in args:
         if x.startswith("ref:"):
             label, v = x[4:].split("=", 1)
             v = [float(y) for y in v.split(":")]
             refs.append((label, v[0], v[1], v[2] if len(v) > 2 else 0.0))
+    return umf, refs
+
+
+def plotMvsU(rows, t0, title, umf, refs):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    models = sorted(set(r["model"] for r in rows))
+    colour = {m: c for m, c in zip(models, ("C0", "C3", "C2", "C1"))}
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for m in models:
+        R = [r for r in rows if r["model"] == m]
+        ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
+                    yerr=[r["sd"] for r in R], marker="o", capsize=3,
+                    color=colour[m], label=m)
+    for k, (label, u, M, err) in enumerate(refs):
+        ax.errorbar([u], [M], yerr=[err], marker="sDv^"[k % 4], color="k", ls="none",
+                    capsize=3, label=label)
+    for label, u in umf:
+        ax.axvline(u, color="grey", ls=":", lw=1)
+        ax.text(u, 0.02, " U_mf %s" % label, rotation=90, fontsize=7,
+                color="grey", va="bottom")
+    ax.set_xlabel("U (m/s)")
+    ax.set_ylabel("M, mean over t ≥ %g s" % t0)
+    # room for every point and its bar (M above 1: the jetsam up)
+    ax.set_ylim(0, max([1.15] + [r["M"] + r["sd"] + 0.05 for r in rows]))
+    ax.grid(alpha=0.3)
+    # outside the axes: inside it hid the U_mf labels at the bottom
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig("M_vs_U.png", dpi=110)
+    plt.close(fig)
+    return colour
+
+
+def fromTable(path, title, args):
+    """M_vs_U.png again from a results.dat"""
+    t0 = float(re.search(r"window t >= (\S+) s", open(path).readline()).group(1))
+    rows = [dict(U=float(d[0]), model=d[1], M=float(d[2]), sd=float(d[3]))
+            for d in (l.split() for l in open(path) if not l.startswith("#"))]
+    plotMvsU(sorted(rows, key=lambda r: (r["model"], r["U"])), t0, title, *marks(args))
+
+
+def main():
+    if sys.argv[1] == "-table":
+        fromTable(sys.argv[2], sys.argv[3], sys.argv[4:])
+        return
+    run_dir, t0, title = sys.argv[1], float(sys.argv[2]), sys.argv[3]
+    umf, refs = marks(sys.argv[4:])
     rows, early = [], []
     for model, U, d in runs(run_dir):
         if model not in ("bam", "stock"):
@@ -103,39 +148,8 @@ def main():
             f.write("\nLeft out, no rows at t ≥ %g s: %s.\n" % (t0, "; ".join(
                 "%s at U %g m/s (ended at %.4g s)" % (m, U, tEnd) for m, U, d, tEnd in early)))
 
-    import matplotlib
-    matplotlib.use("Agg")
+    colour = plotMvsU(rows, t0, title, umf, refs)
     import matplotlib.pyplot as plt
-    models = sorted(set(r["model"] for r in rows))
-    colour = {m: c for m, c in zip(models, ("C0", "C3", "C2", "C1"))}
-
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for m in models:
-        R = [r for r in rows if r["model"] == m]
-        ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
-                    yerr=[r["sd"] for r in R], marker="o", capsize=3,
-                    color=colour[m], label=m)
-    for label, m, D in also:
-        ax.errorbar(D[:, 0], D[:, 1], yerr=D[:, 2], marker="o", mfc="none", ls="--",
-                    capsize=3, color=colour.get(m, "C7"), alpha=0.7, label=label)
-    for k, (label, u, M, err) in enumerate(refs):
-        ax.errorbar([u], [M], yerr=[err], marker="sDv^"[k % 4], color="k", ls="none",
-                    capsize=3, label=label)
-    for label, u in umf:
-        ax.axvline(u, color="grey", ls=":", lw=1)
-        ax.text(u, 0.02, " U_mf %s" % label, rotation=90, fontsize=7,
-                color="grey", va="bottom")
-    ax.set_xlabel("U (m/s)")
-    ax.set_ylabel("M, mean over t ≥ %g s" % t0)
-    # room for every point and its bar (M above 1: the jetsam up)
-    ax.set_ylim(0, max([1.15] + [r["M"] + r["sd"] + 0.05 for r in rows]))
-    ax.grid(alpha=0.3)
-    # outside the axes: inside it hid the U_mf labels at the bottom
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
-    ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig("M_vs_U.png", dpi=110)
-    plt.close(fig)
 
     Us = sorted(set(r["U"] for r in rows))
     fig, axes = plt.subplots(1, len(Us), figsize=(max(3.6*len(Us), 6), 3.4),

@@ -27,7 +27,7 @@ Description
         a_p^BAM = (1 - phi_c) a_p + phi_c sum_q w_q a_q,   w_q = m_q/M_c,
     which conserves the particle momentum of every cell (the contact forces
     between the particles of a cell cancel).  Two discretisations
-    (doc: bam-model.md section 4, our reconstruction):
+    (doc/bam-model.md section 4, our reconstruction):
 
     split:     from each parcel's velocity increment dU_p over the step
                (forces and contact corrections, implicit drag inside),

@@ -17,6 +17,7 @@ License
 
 #include "readInRange.H"
 #include "IOmanip.H"
+#include "Switch.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -89,6 +90,39 @@ Foam::scalar Foam::readInRange
     (
         dict, key, dict.lookupOrDefault<scalar>(key, deflt), range, string()
     );
+}
+
+
+const Foam::dictionary& Foam::readSubDict
+(
+    const dictionary& dict,
+    const word& name,
+    const string& note
+)
+{
+    if (!dict.isDict(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "missing sub-dictionary '" << name << "' in " << dict.name()
+            << (note.empty() ? "" : " ") << note.c_str()
+            << exit(FatalIOError);
+    }
+    return dict.subDict(name);
+}
+
+
+bool Foam::readSwitch(const dictionary& dict, const word& key)
+{
+    const word value(dict.lookupOrDefault<word>(key, "off"));
+    const Switch s(value, true);
+    if (!s.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " " << value << " in " << dict.name()
+            << " is not a switch; allowed on, off (default off)"
+            << exit(FatalIOError);
+    }
+    return s;
 }
 
 

@@ -14,9 +14,17 @@ License
     option) any later version. See <http://www.gnu.org/licenses/>.
 
 Description
-    Reading a scalar keyword with a clear FatalIOError: a missing keyword,
-    or a value out of its range, names the keyword, the value and the
-    allowed range.  One piece of code for every model of the library.
+    Reading a keyword with a clear FatalIOError: a missing keyword, a value
+    out of its range, a word not among the allowed ones, names the keyword,
+    the value and what is allowed.  One piece of code for every model of
+    the library.
+
+    v1912 has the parts but not the messages: dictionary::getCheck says
+    only "Entry 'x' with invalid input", Enum::get names neither the
+    keyword nor the dictionary's entry, and scalarRange has no open or
+    half-open intervals ((0, 1], [0, alphaPacked)).  So the look-ups are
+    v1912's (dictionary::get, Enum, Switch) and the checks and messages
+    ours.
 
 SourceFiles
     readInRange.C
@@ -27,6 +35,7 @@ SourceFiles
 #define readInRange_H
 
 #include "dictionary.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -68,6 +77,44 @@ scalar readInRange
     const scalar deflt,
     const allowedRange& range
 );
+
+//- A required sub-dictionary; note says what needs it
+const dictionary& readSubDict
+(
+    const dictionary& dict,
+    const word& name,
+    const string& note
+);
+
+//- An optional on/off switch, default off
+bool readSwitch(const dictionary& dict, const word& key);
+
+//- A required word that names one of names; what says what it names
+template<class EnumType>
+EnumType readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names,
+    const string& what
+)
+{
+    if (!dict.found(key))
+    {
+        FatalIOErrorInFunction(dict)
+            << "missing keyword '" << key << "' in " << dict.name()
+            << "; allowed " << names << exit(FatalIOError);
+    }
+    const word value(dict.get<word>(key));
+    if (!names.found(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " " << value << " in " << dict.name()
+            << " is not " << what.c_str() << "; allowed " << names
+            << exit(FatalIOError);
+    }
+    return names.get(value);
+}
 
 } // End namespace Foam
 

@@ -88,7 +88,11 @@ void Foam::BlendedMPPICParcel<ParcelType>::calc
         return;
     }
 
-    if (recordDrag_)
+    // The cloud's own packing model says whether to record the drag
+    const dragRecording* rec =
+        dynamic_cast<const dragRecording*>(&cloud.packingModel());
+
+    if (rec && rec->recordDrag())
     {
         // Sp of the coupled forces, as KinematicParcel::calcVelocity
         // evaluates it at the start of the sub-step

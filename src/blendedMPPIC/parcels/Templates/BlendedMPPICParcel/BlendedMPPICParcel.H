@@ -25,8 +25,9 @@ Description
 
     The increment dUForce is summed in calc() during the linear-track pass
     only (forces are switched off in the correction passes) and reset at the
-    first entry of each linear-track pass.  When recordDrag() is on (the
-    implicit BAM scheme), DDt sums dt Sp/massEff of the coupled forces over
+    first entry of each linear-track pass.  When the cloud's packing model
+    asks for it (dragRecording: the implicit BAM scheme, packed damping),
+    DDt sums dt Sp/massEff of the coupled forces over
     the same sub-steps: the drag coefficient per unit mass times the step.  So it holds drag, gravity and any
     other particle force, but no wall-rebound impulse from a patch
     interaction and no injection velocity.  A parcel that changes processor
@@ -48,6 +49,7 @@ SourceFiles
 
 #include "particle.H"
 #include "MPPICParcel.H"
+#include "dragRecording.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,12 +93,6 @@ protected:
 
         //- Drag coefficient per unit mass times time, over the step [-]
         scalar DDt_;
-
-
-    // Private static data
-
-        //- Whether calc() records DDt (costs one more force evaluation)
-        static bool recordDrag_;
 
 
 public:
@@ -200,12 +196,6 @@ public:
 
             //- Drag coefficient per unit mass times time, current step
             inline scalar DDt() const;
-
-            //- Whether the parcels record DDt (set by the packing model)
-            static bool& recordDrag()
-            {
-                return recordDrag_;
-            }
 
 
         // Tracking

@@ -27,10 +27,6 @@ Foam::string Foam::BlendedMPPICParcel<ParcelType>::propertyList_ =
 
 
 template<class ParcelType>
-bool Foam::BlendedMPPICParcel<ParcelType>::recordDrag_ = false;
-
-
-template<class ParcelType>
 const std::size_t Foam::BlendedMPPICParcel<ParcelType>::sizeofFields
 (
     sizeof(BlendedMPPICParcel<ParcelType>) - sizeof(ParcelType)

@@ -44,16 +44,12 @@ Foam::dictionary Foam::BedInjection<CloudType>::withDefaults
 template<class CloudType>
 void Foam::BedInjection<CloudType>::readTypes()
 {
-    const dictionary& coeffs = this->coeffDict();
-
-    if (!coeffs.isDict("types"))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "missing sub-dictionary 'types' (one sub-dictionary per"
-            << " particle type with typeId, d, rho, fraction, nParticle) in "
-            << coeffs.name() << exit(FatalIOError);
-    }
-    const dictionary& typesDict = coeffs.subDict("types");
+    const dictionary& typesDict = readSubDict
+    (
+        this->coeffDict(), "types",
+        "(one sub-dictionary per particle type with typeId, d, rho,"
+        " fraction, nParticle)"
+    );
 
     DynamicList<particleType> types;
     scalar sumFraction = 0;

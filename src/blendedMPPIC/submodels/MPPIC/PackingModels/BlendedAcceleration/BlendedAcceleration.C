@@ -17,6 +17,7 @@ License
 
 #include "BlendedAcceleration.H"
 #include "IOmanip.H"
+#include "readInRange.H"
 #include "blendedAccelerationKernel.H"
 #include "faceCrossingLimit.H"
 #include "surfaceFields.H"
@@ -37,24 +38,6 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::schemeNames
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class CloudType>
-const Foam::dictionary&
-Foam::PackingModels::BlendedAcceleration<CloudType>::coeffsDict
-(
-    const dictionary& dict
-)
-{
-    const word name(typeName + "Coeffs");
-    if (!dict.isDict(name))
-    {
-        FatalIOErrorInFunction(dict)
-            << setprecision(6) << "missing sub-dictionary '" << name << "' in " << dict.name()
-            << " (packingModel " << typeName << ")" << exit(FatalIOError);
-    }
-    return dict.subDict(name);
-}
-
 
 template<class CloudType>
 Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
@@ -101,57 +84,12 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
 
 
 template<class CloudType>
-typename Foam::PackingModels::BlendedAcceleration<CloudType>::scheme
-Foam::PackingModels::BlendedAcceleration<CloudType>::readScheme
-(
-    const dictionary& coeffs
-)
-{
-    if (!coeffs.found("scheme"))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << setprecision(6) << "missing keyword 'scheme' in " << coeffs.name()
-            << "; allowed " << schemeNames << exit(FatalIOError);
-    }
-    const word name(coeffs.get<word>("scheme"));
-    if (!schemeNames.found(name))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << setprecision(6) << "scheme " << name << " in " << coeffs.name()
-            << " is not a blended acceleration scheme; allowed "
-            << schemeNames << exit(FatalIOError);
-    }
-    return schemeNames[name];
-}
-
-
-template<class CloudType>
-bool Foam::PackingModels::BlendedAcceleration<CloudType>::readSwitch
-(
-    const dictionary& coeffs,
-    const word& key
-)
-{
-    const word value(coeffs.lookupOrDefault<word>(key, "off"));
-    const Switch s(value, true);
-    if (!s.valid())
-    {
-        FatalIOErrorInFunction(coeffs)
-            << key << " " << value << " in " << coeffs.name()
-            << " is not a switch; allowed on, off (default off)"
-            << exit(FatalIOError);
-    }
-    return s;
-}
-
-
-template<class CloudType>
 bool Foam::PackingModels::BlendedAcceleration<CloudType>::readFaceLimit
 (
     const dictionary& coeffs
 )
 {
-    const bool on = readSwitch(coeffs, "faceCrossingLimit");
+    const bool on = Foam::readSwitch(coeffs, "faceCrossingLimit");
     if (on && innerType(coeffs) != "implicit")
     {
         FatalIOErrorInFunction(coeffs)
@@ -298,9 +236,15 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
 )
 :
     PackingModel<CloudType>(owner),
-    coeffs_(coeffsDict(dict)),
-    scheme_(readScheme(coeffs_)),
-    packedDamping_(readSwitch(coeffs_, "packedDamping")),
+    coeffs_
+    (
+        readSubDict(dict, typeName + "Coeffs", "(packingModel " + typeName + ")")
+    ),
+    scheme_
+    (
+        readChoice(coeffs_, "scheme", schemeNames, "a blended acceleration scheme")
+    ),
+    packedDamping_(Foam::readSwitch(coeffs_, "packedDamping")),
     faceLimit_(readFaceLimit(coeffs_)),
     inner_(newInner(coeffs_, owner)),
     blending_(),
@@ -319,21 +263,16 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         zeroGradientFvPatchScalarField::typeName
     )
 {
-    if (!coeffs_.isDict("blendingFunction"))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << setprecision(6) << "missing sub-dictionary 'blendingFunction' in "
-            << coeffs_.name() << " (type linear | smoothStep | power | table)"
-            << exit(FatalIOError);
-    }
     blending_ =
         BlendingFunction::New
         (
-            coeffs_.subDict("blendingFunction"),
+            readSubDict
+            (
+                coeffs_, "blendingFunction",
+                "(type linear | smoothStep | power | table)"
+            ),
             alphaPacked(coeffs_)
         );
-
-    CloudType::parcelType::recordDrag() = needsDrag();
 
     Info<< "    Blended acceleration: scheme " << schemeNames[scheme_]
         << ", inner packing model " << inner_->type()
@@ -536,7 +475,7 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
                 << "faceCrossingLimit: the inner implicit model's " << name
                 << " is not on the mesh" << exit(FatalError);
         }
-        const label nHeld = BAM::limitFaceCrossing
+        const label nHeld = limitFaceCrossing
         (
             mesh, w.cell, w.x, w.vol, theta,
             mesh.lookupObject<surfaceScalarField>(name), Ubulk, dt, w.corr

@@ -37,18 +37,18 @@ Description
     cell's mass-mean relaxes at the parcel's own drag rate (Euler implicit,
     cell momentum unchanged), the damping the drag gave them before the
     blend took it away.  Off by default, so that the model is the
-    reconstruction of bam-model.md (A1 exact); on in the settling column
-    tutorial (README, A3).  The contact stress of an inner, stock packing
+    reconstruction of doc/bam-model.md (A1 exact); on in the settling column
+    tutorial (doc/bam-model.md section 5).  The contact stress of an inner, stock packing
     model is applied to each parcel as that model makes it: its correction
     carries the sub-cell structure that keeps a bed from over-packing, and
     the implicit model's is the same for all particles at a location
     already (blending it too let a packed bed over-pack to theta = 1.4).
     Option faceCrossingLimit (inner implicit model only, default off): in
     the correction pass no more particle volume crosses a cell face than
-    the correction's face flux carries, theta phi dt (BAM::limitFaceCrossing):
+    the correction's face flux carries, theta phi dt (limitFaceCrossing):
     parcels gather in sheets on cell faces, and v1912's correction carries
     a sheet across its face whole, over-packing the next cell; those
-    events moved a settled binary sediment (README, A3).  On in the
+    events moved a settled binary sediment (doc/bam-model.md section 5).  On in the
     settling column tutorial.
     v1912's explicit model is refused as the inner one: it corrects a parcel
     only when it moves towards denser packing relative to the local mean,
@@ -65,7 +65,7 @@ Description
     What is our reconstruction (the paper's formulas are not available to
     us): the blending functions and their constants, the collective
     acceleration as the mass average over the cell, both discretisations
-    below, and the verification problem A1 (see README and bam-model.md).
+    below, and the verification problem A1 (doc/bam-model.md).
 
     Schemes (the kernel is BAM::splitCorrection / BAM::implicitVelocity):
     - split: after the linear track (implicit own drag) each parcel has a
@@ -126,7 +126,7 @@ Usage
         {
             type        smoothStep;     // linear | smoothStep | power | table
             theta1      0.40;           // the tutorials': fitted on scene 1
-            theta2      0.575;          // (validation/README.md, Calibration)
+            theta2      0.575;          // (validation/Goldschmidt/calibration)
         }
     }
     \endverbatim
@@ -144,6 +144,7 @@ SourceFiles
 #include "volFields.H"
 #include "Enum.H"
 #include "DynamicList.H"
+#include "dragRecording.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -159,7 +160,8 @@ namespace PackingModels
 template<class CloudType>
 class BlendedAcceleration
 :
-    public PackingModel<CloudType>
+    public PackingModel<CloudType>,
+    public dragRecording
 {
 public:
 
@@ -229,9 +231,6 @@ private:
         //- Inner model's type after checking it
         static word innerType(const dictionary& coeffs);
 
-        //- The scheme, with a clear error when missing or unknown
-        static scheme readScheme(const dictionary& coeffs);
-
         //- The inner packing model
         static autoPtr<PackingModel<CloudType>> newInner
         (
@@ -242,9 +241,6 @@ private:
         //- Close pack of the inner model's particle stress model
         static scalar alphaPacked(const dictionary& coeffs);
 
-        //- A switch (default off), with a clear error when not one
-        static bool readSwitch(const dictionary& coeffs, const word& key);
-
         //- faceCrossingLimit, refused without the inner implicit model
         static bool readFaceLimit(const dictionary& coeffs);
 
@@ -254,9 +250,6 @@ private:
         {
             return scheme_ == scheme::implicit || packedDamping_;
         }
-
-        //- The coefficients dictionary, with a clear error when missing
-        static const dictionary& coeffsDict(const dictionary& dict);
 
         //- The IOobject of the output field <cloud>:<name>, written at
         //  write times
@@ -308,6 +301,12 @@ public:
             typename CloudType::parcelType& p,
             const scalar deltaT
         ) const;
+
+        //- The parcels of this cloud record their drag (needsDrag)
+        virtual bool recordDrag() const
+        {
+            return needsDrag();
+        }
 };
 
 
