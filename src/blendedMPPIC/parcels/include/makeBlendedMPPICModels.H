@@ -15,9 +15,9 @@ License
 
 Description
     makeBlendedMPPICModels(CloudType): registers the models of the library
-    that work on any kinematic cloud (the bed injection and the segregation
-    function object) for a cloud type whose run-time tables exist already
-    (liblagrangianIntermediate's clouds, ours).
+    that work on any kinematic cloud (the bed injection, the segregation
+    function object and the model-A particle force) for a cloud type whose
+    run-time tables exist already (liblagrangianIntermediate's clouds, ours).
 
 \*---------------------------------------------------------------------------*/
 
@@ -26,13 +26,15 @@ Description
 
 #include "BedInjection.H"
 #include "Segregation.H"
+#include "ModelAForce.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #define makeBlendedMPPICModels(CloudType)                                      \
                                                                                \
     makeInjectionModelType(BedInjection, CloudType);                           \
-    makeCloudFunctionObjectType(Segregation, CloudType)
+    makeCloudFunctionObjectType(Segregation, CloudType);                       \
+    makeParticleForceModelType(ModelAForce, CloudType)
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
