@@ -12,8 +12,9 @@ modelA:<law>: the law in the model-A force), interpU (the interpolation
 of U.air to the parcels, default cellPoint), gravity, packing (a
 preset name or 'file:<path>' with the packingModel entries), damping,
 isotropy, averaging, packedDamping and faceCrossingLimit (on | off, for the
-bam-* presets), rho
-(particle density), seed, and per type i = 0, 1, ...:
+bam-* presets), stress (the particle stress model: HarrisCrighton,
+boundedHarrisCrighton), wallImpulse, maxCo and limiting (for
+boundedImplicit, also as BAM's inner model), rho (particle density), seed, and per type i = 0, 1, ...:
 d<i> (diameter), n<i> (parcels), np<i> (nParticle), z<i> (zmin zmax of the
 region, m), with the parcels placed uniformly at random (seeded) in it,
 U<i> (initial velocity "ux uy uz") and SOI<i> (injection time, s).
@@ -33,7 +34,8 @@ DEFAULTS = dict(
     averaging="basic", rho="2500", seed="1", alphaPacked="0.65", pSolid="10.0", eps="1.0e-7", applyGravity="false", tsm="nonEquilibrium", edamp="0.9",
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
     topInteraction="rebound", e="0.97", packedDamping="off", faceCrossingLimit="off",
-    interpU="cellPoint",
+    interpU="cellPoint", stress="HarrisCrighton", wallImpulse="on", maxCo="0.5",
+    limiting="none",
 )
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -53,7 +55,7 @@ FoamFile
 
 STRESS = """        particleStressModel
         {
-            type        HarrisCrighton;
+            type        %(stress)s;
             alphaPacked %(alphaPacked)s;
             pSolid      %(pSolid)s;
             beta        2.0;
@@ -71,14 +73,18 @@ EXPLICIT = """explicitCoeffs
     }
 """
 
-IMPLICIT = """implicitCoeffs
+IMPLICIT = """%(name)sCoeffs
     {
         alphaMin        0.0001;
         rhoMin          1.0;
         applyLimiting   true;
         applyGravity    %(applyGravity)s;
-%(stress)s    }
+%(stress)s%(bounds)s    }
 """
+
+BOUNDS = """        wallImpulse     %(wallImpulse)s;
+        maxCorrectionCo %(maxCo)s;
+%(limiting)s"""
 
 
 def forces_entries(drag):
@@ -96,12 +102,20 @@ def forces_entries(drag):
 
 def packing_entries(p):
     """The packingModel entries of subModels for a preset name:
-    stockExplicit, stockImplicit, none, or
-    bam-<scheme>-<inner>-<phi> with phi one of: zero, one, const<value>,
+    stockExplicit, stockImplicit, boundedImplicit (keys stress, wallImpulse,
+    maxCo, limiting: none | absolute | relative), none, or
+    bam-<scheme>-<inner>-<phi> (inner explicit, implicit, boundedImplicit
+    or none) with phi one of: zero, one, const<value>,
     smoothStep<t1>:<t2>, linear<t1>:<t2>, power<n>."""
     stress = STRESS % p
+    limiting = "" if p["limiting"] == "none" else \
+        "        correctionLimitingMethod { type %s; e 0.9; }\n" % p["limiting"]
+    bounds = BOUNDS % dict(p, limiting=limiting)
     coeffs = {"explicit": EXPLICIT % dict(stress=stress),
-              "implicit": IMPLICIT % dict(stress=stress, applyGravity=p["applyGravity"]),
+              "implicit": IMPLICIT % dict(name="implicit", stress=stress,
+                                          applyGravity=p["applyGravity"], bounds=""),
+              "boundedImplicit": IMPLICIT % dict(name="boundedImplicit", stress=stress,
+                                                 applyGravity=p["applyGravity"], bounds=bounds),
               "none": ""}
     name = p["packing"]
     if name.startswith("file:"):
@@ -111,6 +125,8 @@ def packing_entries(p):
         return "packingModel explicit;\n\n    " + coeffs["explicit"]
     if name == "stockImplicit":
         return "packingModel implicit;\n\n    " + coeffs["implicit"]
+    if name == "boundedImplicit":
+        return "packingModel boundedImplicit;\n\n    " + coeffs["boundedImplicit"]
     if name == "none":
         return "packingModel none;\n"
     _, scheme, inner, phi = name.split("-", 3)

@@ -1,8 +1,8 @@
 // A cell that over-packs far beyond close pack gets a contact correction
 // that throws its parcels out at absurd speeds: the run then re-mixes the
 // bed, or stops later with a floating point exception, or its tracking
-// hangs on parcels crossing millions of cells in a step (README, "A3",
-// and validation/README.md).  Stop at the first such step, with its
+// hangs on parcels crossing millions of cells in a step (doc/bam-model.md
+// section 7, validation/blowUps).  Stop at the first such step, with its
 // numbers, instead.
 {
     scalar speed2 = 0;
@@ -38,8 +38,9 @@
             << thetaAt << ", the cloud's maximum "
             << gMax(theta.primitiveField())
             << ".  The usual cause: a cell over-packed and the contact"
-            << " stress threw its parcels out (README, \"A3\"); the run is"
-            << " stopped rather than tracked on."
+            << " stress threw its parcels out; the run is stopped rather"
+            << " than tracked on.  packingModel boundedImplicit bounds the"
+            << " correction (doc/bam-model.md section 7)."
             << exit(FatalError);
     }
 }

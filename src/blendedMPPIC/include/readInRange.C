@@ -111,16 +111,22 @@ const Foam::dictionary& Foam::readSubDict
 }
 
 
-bool Foam::readSwitch(const dictionary& dict, const word& key)
+bool Foam::readSwitch
+(
+    const dictionary& dict,
+    const word& key,
+    const bool deflt
+)
 {
-    const word value(dict.lookupOrDefault<word>(key, "off"));
+    const word dfl(deflt ? "on" : "off");
+    const word value(dict.lookupOrDefault<word>(key, dfl));
     const Switch s(value, true);
     if (!s.valid())
     {
         FatalIOErrorInFunction(dict)
             << key << " " << value << " in " << dict.name()
-            << " is not a switch; allowed on, off (default off)"
-            << exit(FatalIOError);
+            << " is not a switch; allowed on, off (default " << dfl.c_str()
+            << ")" << exit(FatalIOError);
     }
     return s;
 }

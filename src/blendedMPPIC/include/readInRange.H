@@ -86,8 +86,13 @@ const dictionary& readSubDict
     const string& note
 );
 
-//- An optional on/off switch, default off
-bool readSwitch(const dictionary& dict, const word& key);
+//- An optional on/off switch, default off unless deflt
+bool readSwitch
+(
+    const dictionary& dict,
+    const word& key,
+    const bool deflt = false
+);
 
 //- A required word that names one of names; what says what it names
 template<class EnumType>

@@ -67,7 +67,46 @@ bool Foam::BlendedMPPICParcel<ParcelType>::move
         DDt_ = 0;
     }
 
+    if (td.part() == trackingData::tpCorrectTrack)
+    {
+        const parcelRequests* req =
+            dynamic_cast<const parcelRequests*>(&cloud.packingModel());
+        if (req && req->keepWallImpulse())
+        {
+            return correctionMove(cloud, td, trackTime);
+        }
+    }
+
     return ParcelType::move(cloud, td, trackTime);
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+bool Foam::BlendedMPPICParcel<ParcelType>::correctionMove
+(
+    TrackCloudType& cloud,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    // The move of KinematicParcel, bypassing MPPICParcel's correction
+    // case: with U = UCorrect during it, a patch interaction reflects the
+    // correction velocity, and the swap back keeps what it did
+    typedef typename ParcelType::KinematicParcel kinematicType;
+
+    td.switchProcessor = false;
+    const scalar f = this->stepFraction();
+    const scalar a = this->age();
+
+    Swap(this->U(), this->UCorrect());
+    kinematicType::move(cloud, td, trackTime);
+    Swap(this->U(), this->UCorrect());
+
+    this->U() += (this->stepFraction() - f)*this->UCorrect();
+    this->age() = a;
+
+    return td.keepParticle;
 }
 
 
@@ -89,8 +128,8 @@ void Foam::BlendedMPPICParcel<ParcelType>::calc
     }
 
     // The cloud's own packing model says whether to record the drag
-    const dragRecording* rec =
-        dynamic_cast<const dragRecording*>(&cloud.packingModel());
+    const parcelRequests* rec =
+        dynamic_cast<const parcelRequests*>(&cloud.packingModel());
 
     if (rec && rec->recordDrag())
     {

@@ -26,13 +26,23 @@ Description
     The increment dUForce is summed in calc() during the linear-track pass
     only (forces are switched off in the correction passes) and reset at the
     first entry of each linear-track pass.  When the cloud's packing model
-    asks for it (dragRecording: the implicit BAM scheme, packed damping),
+    asks for it (parcelRequests: the implicit BAM scheme, packed damping),
     DDt sums dt Sp/massEff of the coupled forces over
     the same sub-steps: the drag coefficient per unit mass times the step.  So it holds drag, gravity and any
     other particle force, but no wall-rebound impulse from a patch
     interaction and no injection velocity.  A parcel that changes processor
     during the pass arrives with stepFraction > 0 and keeps its partial sum,
     which is streamed with it.
+
+    When the packing model asks for it (parcelRequests::keepWallImpulse:
+    boundedImplicit with wallImpulse on), the correction move keeps a wall
+    rebound: U and UCorrect are swapped around the move, so the patch
+    interaction acts on the correction velocity, and the parcel then gets
+    the correction as the move left it (the OpenFOAM Foundation's fix of
+    its bug 2935, 2018).  v1912's MPPICParcel sets U = (1 - f) UCorrect for
+    the move and overwrites U afterwards: the rebound is lost, and a parcel
+    that arrived from another processor moves by (1 - f)^2 of its
+    correction, not (1 - f).
 
     Everything else is MPPICParcel: the stock MPPICCloud::motion() drives it
     unchanged (O'Rourke & Snider, Powder Technol. 256 (2014) 39-51, for BAM).
@@ -49,7 +59,7 @@ SourceFiles
 
 #include "particle.H"
 #include "MPPICParcel.H"
-#include "dragRecording.H"
+#include "parcelRequests.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -204,6 +214,15 @@ public:
             //  of a linear-track pass
             template<class TrackCloudType>
             bool move
+            (
+                TrackCloudType& cloud,
+                trackingData& td,
+                const scalar trackTime
+            );
+
+            //- The correction move that keeps wall rebounds
+            template<class TrackCloudType>
+            bool correctionMove
             (
                 TrackCloudType& cloud,
                 trackingData& td,

@@ -15,7 +15,8 @@ License
 
 Description
     Run-time selection tables of the MPPIC sub-models (damping, isotropy,
-    packing, with the blended acceleration packing model) and the turbulent
+    packing, with the blended acceleration and the bounded implicit
+    packing models) and the turbulent
     dispersion models for basicBlendedMPPICCloud.
     Kept apart from the kinematic ones so the two units compile in parallel.
 
@@ -32,6 +33,7 @@ Description
 #include "makeMPPICParcelPackingModels.H"
 #include "makeParcelTurbulenceDispersionModels.H"
 #include "BlendedAcceleration.H"
+#include "BoundedImplicit.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -39,6 +41,7 @@ makeMPPICParcelDampingModels(basicBlendedMPPICCloud);
 makeMPPICParcelIsotropyModels(basicBlendedMPPICCloud);
 makeMPPICParcelPackingModels(basicBlendedMPPICCloud);
 makePackingModelType(BlendedAcceleration, basicBlendedMPPICCloud);
+makePackingModelType(BoundedImplicit, basicBlendedMPPICCloud);
 
 namespace Foam
 {

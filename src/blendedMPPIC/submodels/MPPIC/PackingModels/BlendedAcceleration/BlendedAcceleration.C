@@ -52,7 +52,7 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
     // relative velocities away, so a packed bed over-packs (cell volume
     // fraction 0.78-0.92 against close pack 0.65 in all five variants of
     // the stability corner explicitInner, dt down to a quarter included)
-    static const wordList allowed({"implicit", "none"});
+    static const wordList allowed({"implicit", "boundedImplicit", "none"});
 
     if (!coeffs.found("packingModel"))
     {
@@ -90,11 +90,13 @@ bool Foam::PackingModels::BlendedAcceleration<CloudType>::readFaceLimit
 )
 {
     const bool on = Foam::readSwitch(coeffs, "faceCrossingLimit");
-    if (on && innerType(coeffs) != "implicit")
+    const word inner(on ? innerType(coeffs) : word::null);
+    if (on && inner != "implicit" && inner != "boundedImplicit")
     {
         FatalIOErrorInFunction(coeffs)
             << "faceCrossingLimit on in " << coeffs.name()
-            << " needs the face fluxes of the inner packingModel implicit,"
+            << " needs the face fluxes of the inner packingModel implicit"
+            << " or boundedImplicit,"
             << " not " << innerType(coeffs) << exit(FatalIOError);
     }
     return on;

@@ -104,8 +104,9 @@ Usage
                                         // (default off; inner implicit)
 
         packingModel    implicit;       // inner contact-stress model:
-                                        // implicit | none (not explicit:
-                                        // a packed bed over-packs on it)
+                                        // implicit | boundedImplicit | none
+                                        // (not explicit: a packed bed
+                                        // over-packs on it)
         implicitCoeffs                  // its stock coefficients
         {
             alphaMin        0.0001;
@@ -144,7 +145,7 @@ SourceFiles
 #include "volFields.H"
 #include "Enum.H"
 #include "DynamicList.H"
-#include "dragRecording.H"
+#include "parcelRequests.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -161,7 +162,7 @@ template<class CloudType>
 class BlendedAcceleration
 :
     public PackingModel<CloudType>,
-    public dragRecording
+    public parcelRequests
 {
 public:
 
@@ -306,6 +307,14 @@ public:
         virtual bool recordDrag() const
         {
             return needsDrag();
+        }
+
+        //- The inner model's answer (boundedImplicit's wallImpulse)
+        virtual bool keepWallImpulse() const
+        {
+            const parcelRequests* r =
+                dynamic_cast<const parcelRequests*>(&inner_());
+            return r && r->keepWallImpulse();
         }
 };
 

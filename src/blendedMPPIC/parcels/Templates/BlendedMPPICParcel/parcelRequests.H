@@ -14,33 +14,46 @@ License
     option) any later version. See <http://www.gnu.org/licenses/>.
 
 Class
-    Foam::dragRecording
+    Foam::parcelRequests
 
 Description
-    What a cloud's packing model tells its BlendedMPPICParcels: whether
-    calc() records each parcel's drag coefficient over the step (DDt),
-    which costs one more force evaluation per sub-step.  The answer is the
-    packing model's, so two clouds with different settings do not share
-    it; a packing model that does not derive from this class records none.
+    What a cloud's packing model asks of its BlendedMPPICParcels:
+    - recordDrag: calc() records each parcel's drag coefficient over the
+      step (DDt), which costs one more force evaluation per sub-step;
+    - keepWallImpulse: the correction move keeps a wall rebound (v1912's
+      MPPICParcel sets U to the correction for the move and then
+      overwrites U, so a rebound during the correction move is lost).
+    The answers are the packing model's, so two clouds with different
+    settings do not share them; a packing model that does not derive
+    from this class asks for neither.
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef dragRecording_H
-#define dragRecording_H
+#ifndef parcelRequests_H
+#define parcelRequests_H
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
-class dragRecording
+class parcelRequests
 {
 public:
 
-    virtual ~dragRecording() = default;
+    virtual ~parcelRequests() = default;
 
     //- Whether the parcels of this cloud record DDt in the linear track
-    virtual bool recordDrag() const = 0;
+    virtual bool recordDrag() const
+    {
+        return false;
+    }
+
+    //- Whether the correction move keeps wall rebounds
+    virtual bool keepWallImpulse() const
+    {
+        return false;
+    }
 };
 
 } // End namespace Foam
