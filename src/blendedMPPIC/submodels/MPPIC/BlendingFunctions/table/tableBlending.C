@@ -66,12 +66,14 @@ Foam::BlendingFunctions::table::table
     phi_ = Function1<scalar>::New("phi", dict);
 
     // Sampling catches what the user most likely got wrong: a decreasing
-    // entry or values outside [0, 1]
-    const label n = 1000;
+    // entry or values outside [0, 1].  Over [0, thetaMax], not [0, 1]:
+    // over-packed cells reach theta 1.4-2 (validation/blowUps), and a
+    // polynomial that is fine on [0, 1] can leave [0, 1] there
+    const label n = 2000;
     scalar prev = -VGREAT;
     for (label i = 0; i <= n; ++i)
     {
-        const scalar theta = scalar(i)/n;
+        const scalar theta = thetaMax*scalar(i)/n;
         const scalar v = phi_->value(theta);
 
         if (!(v >= 0 && v <= 1))

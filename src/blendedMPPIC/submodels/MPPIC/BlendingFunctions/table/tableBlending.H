@@ -20,8 +20,9 @@ Description
     phi(theta) given by the user as any Function1 of theta (a table, a
     polynomial, a constant, ...): for a user who has the paper's curve.
 
-    Checked at construction on 1001 points of [0, 1]: the values lie in
-    [0, 1] and do not decrease with theta.  Unlike the other forms, phi is
+    Checked at construction on 2001 points of [0, 2]: the values lie in
+    [0, 1] and do not decrease with theta (over-packed cells reach theta
+    1.4-2); beyond theta = 2 phi is held at phi(2).  Unlike the other forms, phi is
     not forced to 1 at close pack, so that phi = 0 everywhere (a constant
     0) selects the stock model exactly.
 
@@ -56,6 +57,9 @@ namespace BlendingFunctions
                             Class table Declaration
 \*---------------------------------------------------------------------------*/
 
+//- Largest theta at which a table phi is checked and evaluated
+constexpr scalar thetaMax = 2;
+
 class table
 :
     public BlendingFunction
@@ -85,7 +89,7 @@ public:
 
         virtual scalar value(const scalar theta) const
         {
-            return phi_->value(theta);
+            return phi_->value(min(theta, thetaMax));
         }
 
         using BlendingFunction::value;

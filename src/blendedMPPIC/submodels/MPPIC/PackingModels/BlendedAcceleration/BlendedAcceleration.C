@@ -145,7 +145,20 @@ Foam::scalar Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked
                )
             << exit(FatalIOError);
     }
-    return psm->get<scalar>("alphaPacked");
+    const scalar inner = psm->get<scalar>("alphaPacked");
+    if (coeffs.found("alphaPacked"))
+    {
+        // One close pack for the stress and for phi: a second one would be
+        // ignored without a word
+        FatalIOErrorInFunction(coeffs)
+            << setprecision(6) << "alphaPacked "
+            << coeffs.get<scalar>("alphaPacked") << " in " << coeffs.name()
+            << " is given beside the inner model's close pack, alphaPacked "
+            << inner << " in " << psm->name() << ": give it once, in the"
+            << " inner model (alphaPacked in " << coeffs.name()
+            << " is for the inner packingModel none)" << exit(FatalIOError);
+    }
+    return inner;
 }
 
 
