@@ -47,6 +47,20 @@ def ended(case):
         return any(line.startswith("End") for line in f)
 
 
+def failure(case):
+    """What stopped a run that did not end: the guard, a floating point
+    exception, another fatal error, or None (still running)."""
+    with open(os.path.join(case, "log.blendedMPPICFoam"), errors="replace") as f:
+        text = f.read()
+    if "above maxParcelSpeed" in text:
+        return "blew up (guard)"
+    if re.search(r"^Floating point exception", text, re.M):
+        return "floating point exception"
+    if "FOAM FATAL" in text:
+        return "fatal error"
+    return None
+
+
 def meanM(case, t0, t1):
     try:
         s = sd.segregation(case)
@@ -76,13 +90,16 @@ def main():
             b = sd.blowups(c)
             guard = sd.stoppedByGuard(c)
             t = lastTime(c)
+            why = None if ended(c) else failure(c)
             if ended(c):
                 how = "ran to %.4g s" % t
-            elif guard:
-                how = "**blew up** at %.4g s (guard)" % t
+            elif why:
+                how = "**%s** at %.4g s" % (why, t)
             else:
-                how = "stopped at %.4g s (running or failed)" % t
-            nb = len(b) if b else (1 if guard else 0)
+                how = "running (at %.4g s)" % t
+            # a failure counts as a blow-up even where the energy did not
+            # jump first (a floating point exception in the stress solve)
+            nb = max(len(b), 1 if why else 0)
             th = maxTheta(c)
             before = meanM(c, tb/2, tb)
             after = meanM(c, tb + 1e-9, end)
@@ -100,7 +117,8 @@ def main():
         f.write("Each run that blew up in validation, run again to 5 s past the time it blew up "
                 "(`validation/blowUps/Allvalidate`; table by `validation/lib/blowUps.py`). "
                 "Blow-ups: steps where the cloud's kinetic energy jumped above 10⁶ × its median, "
-                "or the solver's `maxParcelSpeed` guard stopped the run. Max θ: the largest cell "
+                "or a stop: the solver's `maxParcelSpeed` guard, or a floating point exception "
+                "(in the contact stress's volume-fraction solve). Max θ: the largest cell "
                 "volume fraction of any step (v1912's log). M before: over t_b/2 ≤ t ≤ t_b, t_b the "
                 "original blow-up time; M after: over t > t_b.\n\n")
         f.write("| case | contact correction | outcome | blow-ups | max θ | M before t_b | M after t_b |\n")
@@ -113,7 +131,7 @@ def main():
         f.write("\nCases (where each blew up before):\n\n")
         for entry in open(os.path.join(run, "set")):
             name, tb, end, where = entry.rstrip("\n").split("|")
-            f.write("- `%s`: blew up at %s s in `validation/%s`; run to %s s.\n" % (name, tb, where, end))
+            f.write("- `%s`: blew up at %s s in `validation/%s`; run to %g s.\n" % (name, tb, where, float(end)))
     with open(dat, "w") as f:
         f.write("# case variant ended blowUps maxTheta lastTime Mbefore Mafter\n")
         f.write("\n".join(rows) + "\n")

@@ -27,7 +27,8 @@ Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 :
     ParcelType(p),
     dUForce_(p.dUForce_),
-    DDt_(p.DDt_)
+    DDt_(p.DDt_),
+    dUHeld_(p.dUHeld_)
 {}
 
 
@@ -40,7 +41,8 @@ Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 :
     ParcelType(p, mesh),
     dUForce_(p.dUForce_),
-    DDt_(p.DDt_)
+    DDt_(p.DDt_),
+    dUHeld_(p.dUHeld_)
 {}
 
 

@@ -104,6 +104,11 @@ protected:
         //- Drag coefficient per unit mass times time, over the step [-]
         scalar DDt_;
 
+        //- Velocity increment added after the correction move: the
+        //  parcel's share of the momentum that the face crossing limit took
+        //  from the parcels of its cell that it held back [m/s]
+        vector dUHeld_;
+
 
 public:
 
@@ -116,7 +121,7 @@ public:
         AddToPropertyList
         (
             ParcelType,
-            " (dUForcex dUForcey dUForcez) DDt"
+            " (dUForcex dUForcey dUForcez) DDt (dUHeldx dUHeldy dUHeldz)"
         );
 
 
@@ -206,6 +211,9 @@ public:
 
             //- Drag coefficient per unit mass times time, current step
             inline scalar DDt() const;
+
+            //- Velocity increment after the correction move
+            inline vector& dUHeld();
 
 
         // Tracking

@@ -29,7 +29,8 @@ inline Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 :
     ParcelType(mesh, coordinates, celli, tetFacei, tetPti),
     dUForce_(Zero),
-    DDt_(0)
+    DDt_(0),
+    dUHeld_(Zero)
 {}
 
 
@@ -43,7 +44,8 @@ inline Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 :
     ParcelType(mesh, position, celli),
     dUForce_(Zero),
-    DDt_(0)
+    DDt_(0),
+    dUHeld_(Zero)
 {}
 
 
@@ -68,6 +70,13 @@ template<class ParcelType>
 inline Foam::scalar Foam::BlendedMPPICParcel<ParcelType>::DDt() const
 {
     return DDt_;
+}
+
+
+template<class ParcelType>
+inline Foam::vector& Foam::BlendedMPPICParcel<ParcelType>::dUHeld()
+{
+    return dUHeld_;
 }
 
 

@@ -46,13 +46,14 @@ Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
 :
     ParcelType(mesh, is, readFields, newFormat),
     dUForce_(Zero),
-    DDt_(0)
+    DDt_(0),
+    dUHeld_(Zero)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
-            is >> dUForce_ >> DDt_;
+            is >> dUForce_ >> DDt_ >> dUHeld_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -60,6 +61,7 @@ Foam::BlendedMPPICParcel<ParcelType>::BlendedMPPICParcel
             is.beginRawRead();
             readRawScalar(is, dUForce_.data(), vector::nComponents);
             readRawScalar(is, &DDt_);
+            readRawScalar(is, dUHeld_.data(), vector::nComponents);
             is.endRawRead();
         }
         else
@@ -212,7 +214,8 @@ Foam::Ostream& Foam::operator<<
     {
         os  << static_cast<const ParcelType&>(p)
             << token::SPACE << p.dUForce()
-            << token::SPACE << p.DDt();
+            << token::SPACE << p.DDt()
+            << token::SPACE << p.dUHeld_;
     }
     else
     {

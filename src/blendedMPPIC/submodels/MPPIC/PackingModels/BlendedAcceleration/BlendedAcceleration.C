@@ -356,14 +356,24 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     const bool store
 )
 {
+    typedef typename CloudType::parcelType parcelType;
+
     inner_->cacheFields(store);
 
     if (!store)
     {
+        // After the correction move: the velocity increment that the face
+        // crossing limit kept out of the displacement
+        if (faceLimit_)
+        {
+            for (parcelType& p : this->owner())
+            {
+                p.U() += p.dUHeld();
+                p.dUHeld() = Zero;
+            }
+        }
         return;
     }
-
-    typedef typename CloudType::parcelType parcelType;
 
     CloudType& cloud = this->owner();
     const fvMesh& mesh = cloud.mesh();
@@ -478,10 +488,12 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
         (
             BAM::cellMean(nCells, w.cell, w.mass, w.corr)
         );
+        // inner keeps the whole correction: what the limit takes from the
+        // parcels it holds back goes to their cell's parcels (below)
         forAll(w.corr, i)
         {
             w.corr[i] += w.inner[i];
-            w.inner[i] = Zero;
+            w.inner[i] = w.corr[i];
         }
         const word name(cloud.name() + ":phiCorrect");
         if (!mesh.foundObject<surfaceScalarField>(name))
@@ -495,6 +507,27 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
             mesh, w.cell, w.x, w.vol, theta,
             mesh.lookupObject<surfaceScalarField>(name), Ubulk, dt, w.corr
         );
+        // The held parcels stop at the face as against a packed wall: their
+        // outward velocity goes to the parcels of their cell, mass
+        // weighted, as a velocity increment after the move (dUHeld), so
+        // that the limit keeps each cell's particle momentum, and the gas
+        // coupling corrected above from it stays right.  Taking it from
+        // the velocities instead (the limit's first form) took momentum out
+        // of the particles without a counterpart; keeping it in the held
+        // parcels' own velocities (displacement-only) let them cross the
+        // next step and failed A3 (0.215 against 0.077)
+        forAll(w.corr, i)
+        {
+            w.inner[i] -= w.corr[i];
+        }
+        const List<vector> held(BAM::cellMean(nCells, w.cell, w.mass, w.inner));
+        i = 0;
+        for (parcelType& p : cloud)
+        {
+            p.dUHeld() = held[w.cell[i]];
+            w.inner[i] = Zero;
+            ++i;
+        }
         Info<< "    Blended acceleration: face crossing limit held back "
             << returnReduce(nHeld, sumOp<label>()) << " parcels" << endl;
     }

@@ -43,12 +43,16 @@ Description
     carries the sub-cell structure that keeps a bed from over-packing, and
     the implicit model's is the same for all particles at a location
     already (blending it too let a packed bed over-pack to theta = 1.4).
-    Option faceCrossingLimit (inner implicit model only, default off): in
-    the correction pass no more particle volume crosses a cell face than
-    the correction's face flux carries, theta phi dt (limitFaceCrossing):
-    parcels gather in sheets on cell faces, and v1912's correction carries
-    a sheet across its face whole, over-packing the next cell; those
-    events moved a settled binary sediment (doc/bam-model.md section 5).  On in the
+    Option faceCrossingLimit (inner implicit or boundedImplicit model only,
+    default off): in the correction pass no more particle volume crosses a
+    cell face than the correction's face flux carries, theta phi dt
+    (limitFaceCrossing): parcels gather in sheets on cell faces, and
+    v1912's correction carries a sheet across its face whole, over-packing
+    the next cell; those events moved a settled binary sediment
+    (doc/bam-model.md section 5).  The outward velocity it takes from the
+    parcels it holds back goes to the parcels of their cell, mass weighted
+    (BlendedMPPICParcel's dUHeld, added after the correction move), so each
+    cell keeps its particle momentum and the phases theirs.  On in the
     settling column tutorial.
     v1912's explicit model is refused as the inner one: it corrects a parcel
     only when it moves towards denser packing relative to the local mean,
