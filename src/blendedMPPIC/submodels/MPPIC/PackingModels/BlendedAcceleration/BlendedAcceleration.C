@@ -97,7 +97,7 @@ bool Foam::PackingModels::BlendedAcceleration<CloudType>::readFaceLimit
             << "faceCrossingLimit on in " << coeffs.name()
             << " needs the face fluxes of the inner packingModel implicit"
             << " or boundedImplicit,"
-            << " not " << innerType(coeffs) << exit(FatalIOError);
+            << " not " << inner << exit(FatalIOError);
     }
     return on;
 }
@@ -362,8 +362,8 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
 
     if (!store)
     {
-        // After the correction move: the velocity increment that the face
-        // crossing limit kept out of the displacement
+        // After the correction move: each parcel's share of the outward
+        // momentum the face crossing limit took from its cell's held parcels
         if (faceLimit_)
         {
             for (parcelType& p : this->owner())
