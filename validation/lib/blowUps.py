@@ -103,9 +103,10 @@ def main():
             th = maxTheta(c)
             before = meanM(c, tb/2, tb)
             after = meanM(c, tb + 1e-9, end)
-            total[v][0] += 1
-            total[v][1] += nb
-            total[v][2] = max(total[v][2], th)
+            if ended(c) or why:     # the summary counts finished runs only
+                total[v][0] += 1
+                total[v][1] += nb
+                total[v][2] = max(total[v][2], th)
             lines.append("| %s | %s | %s | %d | %.3f | %s | %s |" % (
                 name, LABEL[v], how, nb, th, fmtM(before), fmtM(after)))
             rows.append("%s %s %d %d %.6g %.6g %s %s" % (
@@ -124,14 +125,15 @@ def main():
         f.write("| case | contact correction | outcome | blow-ups | max θ | M before t_b | M after t_b |\n")
         f.write("|---|---|---|---|---|---|---|\n")
         f.write("\n".join(lines) + "\n\n")
-        f.write("| contact correction | runs | blow-ups | max θ over the runs |\n|---|---|---|---|\n")
+        f.write("| contact correction | runs (finished) | blow-ups | max θ over the runs |\n|---|---|---|---|\n")
         for v in VARIANTS:
             if total[v][0]:
                 f.write("| %s | %d | %d | %.3f |\n" % (LABEL[v], total[v][0], total[v][1], total[v][2]))
         f.write("\nCases (where each blew up before):\n\n")
         for entry in open(os.path.join(run, "set")):
             name, tb, end, where = entry.rstrip("\n").split("|")
-            f.write("- `%s`: blew up at %s s in `validation/%s`; run to %g s.\n" % (name, tb, where, float(end)))
+            if os.path.isdir(os.path.join(run, name)):
+                f.write("- `%s`: blew up at %s s in `validation/%s`; run to %g s.\n" % (name, tb, where, float(end)))
     with open(dat, "w") as f:
         f.write("# case variant ended blowUps maxTheta lastTime Mbefore Mafter\n")
         f.write("\n".join(rows) + "\n")
