@@ -63,6 +63,28 @@ Foam::PackingModels::BoundedImplicit<CloudType>::cellWidths
 }
 
 
+template<class CloudType>
+bool Foam::PackingModels::BoundedImplicit<CloudType>::readVolumeDensity
+(
+    const dictionary& coeffs
+)
+{
+    if (!coeffs.found("densityAverage"))
+    {
+        return false;
+    }
+    const word value(coeffs.get<word>("densityAverage"));
+    if (value != "mass" && value != "volume")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "densityAverage " << value << " in " << coeffs.name()
+            << " is not a density average; allowed mass (v1912's, the"
+            << " default), volume" << exit(FatalIOError);
+    }
+    return value == "volume";
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -84,6 +106,7 @@ Foam::PackingModels::BoundedImplicit<CloudType>::BoundedImplicit
         readInRange(coeffs_, "maxCorrectionCo", 0.5, allowedRange{0, 1, false, false})
     ),
     delta_(cellWidths(owner.mesh())),
+    volumeDensity_(readVolumeDensity(coeffs_)),
     limiting_(),
     uAverage_(nullptr)
 {
@@ -103,6 +126,8 @@ Foam::PackingModels::BoundedImplicit<CloudType>::BoundedImplicit
         << (wallImpulse_ ? "kept" : "lost (v1912)")
         << ", max correction Courant number "
         << (maxCo_ > 0 ? Foam::name(maxCo_) : word("off"))
+        << ", density "
+        << (volumeDensity_ ? "sum(m)/sum(V)" : "sum(m rho)/sum(m) (v1912)")
         << ", correction limiting "
         << (limiting_.valid() ? limiting_->type() : word("none"))
         << ", particle stress "
@@ -132,7 +157,42 @@ void Foam::PackingModels::BoundedImplicit<CloudType>::cacheFields
     const bool store
 )
 {
-    implicit_->cacheFields(store);
+    if (store && volumeDensity_)
+    {
+        // The implicit model reads the density from the cloud's
+        // rhoAverage: it sees sum(m)/sum(V) during its solve, and the
+        // other users of rhoAverage see v1912's average again after it
+        const fvMesh& mesh = this->owner().mesh();
+        const word& name = this->owner().name();
+        typedef AveragingMethod<scalar> average;
+        average& rho =
+            const_cast<average&>
+            (
+                mesh.template lookupObject<average>(name + ":rhoAverage")
+            );
+        const average& mass =
+            mesh.template lookupObject<average>(name + ":massAverage");
+        const average& volume =
+            mesh.template lookupObject<average>(name + ":volumeAverage");
+
+        const FieldField<Field, scalar> rhoMass(rho);
+        forAll(rho, i)
+        {
+            forAll(rho[i], j)
+            {
+                if (volume[i][j] > VSMALL)
+                {
+                    rho[i][j] = mass[i][j]/volume[i][j];
+                }
+            }
+        }
+        implicit_->cacheFields(store);
+        static_cast<FieldField<Field, scalar>&>(rho) = rhoMass;
+    }
+    else
+    {
+        implicit_->cacheFields(store);
+    }
 
     uAverage_ =
         (store && limiting_.valid())

@@ -39,9 +39,17 @@ Description
       local mean particle velocity, and zero where they have opposite
       signs.  Beware: it also stops a correction that un-packs a cell whose
       parcels move with its mean.
+    - densityAverage (default mass): the density that turns the stress
+      gradient into the correction.  v1912 divides tau' by rhoAverage, the
+      mass-weighted density sum(m rho)/sum(m); the solids' momentum per
+      volume is sum(m)/V, so the density the correction needs is
+      sum(m)/sum(V) (volume).  Equal for one material; for 50/50 by volume
+      glass/iron (2500/7800) mass is 26 % above volume, so v1912's
+      correction is 21 % weaker than the stress asks (issue 22, item 3).
     The stress is the particleStressModel's: boundedHarrisCrighton keeps
     dTau/dTheta finite past close pack.  With wallImpulse off,
-    maxCorrectionCo 0 and no limiting method, the results are v1912's
+    maxCorrectionCo 0, densityAverage mass and no limiting method, the
+    results are v1912's
     implicit model's to the last digit (test/boundedImplicit).
     It can be the cloud's packing model (the stock side of a comparison)
     and blendedAcceleration's inner model.  Needs the parcels of
@@ -77,6 +85,7 @@ Usage
 
         wallImpulse     on;             // keep wall rebounds (default on)
         maxCorrectionCo 0.5;            // [0, 1], 0: off (default 0.5)
+        densityAverage  volume;         // mass (v1912's, default) | volume
         correctionLimitingMethod        // optional (default none)
         {
             type        relative;       // noCorrectionLimiting | absolute
@@ -132,6 +141,10 @@ class BoundedImplicit
         //- Smallest width of each cell (V/|Sf| over its faces)
         scalarField delta_;
 
+        //- Divide the stress by sum(m)/sum(V) instead of v1912's
+        //  sum(m rho)/sum(m)
+        const bool volumeDensity_;
+
         //- v1912's correction limiting method, if any
         autoPtr<CorrectionLimitingMethod> limiting_;
 
@@ -150,6 +163,9 @@ class BoundedImplicit
 
         //- Smallest width of each cell
         static tmp<scalarField> cellWidths(const fvMesh& mesh);
+
+        //- Whether densityAverage is volume (false: mass, the default)
+        static bool readVolumeDensity(const dictionary& coeffs);
 
 
 public:
