@@ -9,19 +9,45 @@ maxParcelSpeed guard, or another stop, or the end time), the blow-ups
 (segregationData.blowups: the cloud's kinetic energy above 1e6 x its median
 in a step; the guard stops the run at the first), the largest cell volume
 fraction over the run (v1912's 'Max cell volume fraction' of each step),
+the theta one parcel adds to a cell of median volume (the case's
+granularity: in a coarse mesh with one particle a parcel, a cell one
+parcel over close pack is far above it),
 M over the second half of the time before the original blow-up
 (t_b/2 <= t <= t_b, the window the v1912 run has too) and over the 5 s
 after it (t > t_b)."""
 import os
 import re
+import subprocess
 import sys
 
 import numpy as np
+from blendedMPPIC import foamio
 from blendedMPPIC import segregationData as sd
 
-VARIANTS = ["v1912", "wall", "co", "stress", "all"]
+VARIANTS = ["v1912", "wall", "co", "stress", "all", "tutorial"]
 LABEL = dict(v1912="v1912 implicit", wall="wallImpulse", co="maxCorrectionCo 0.5",
-             stress="boundedHarrisCrighton", all="all three")
+             stress="boundedHarrisCrighton", all="all three",
+             tutorial="the tutorial's")
+
+
+def parcelTheta(case):
+    """The largest volume fraction one parcel adds to a cell of median
+    volume: the step by which a cell's theta moves when a parcel enters it"""
+    times = sorted((t for t in os.listdir(case)
+                    if re.match(r"^[0-9.e+-]+$", t) and float(t) > 0
+                    and os.path.isdir(os.path.join(case, t, "lagrangian"))),
+                   key=float)
+    if not times:
+        return None
+    if not os.path.isfile(os.path.join(case, "0", "V")):
+        subprocess.run("postProcess -func writeCellVolumes -time 0", shell=True,
+                       cwd=case, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        V = np.median(foamio.read_internal(os.path.join(case, "0", "V")))
+        c = foamio.read_cloud(case, times[0], ("nParticle", "d"))
+    except (OSError, ValueError, KeyError):
+        return None
+    return (c["nParticle"]*np.pi*c["d"]**3/6).max()/V
 
 
 def lastTime(case):
@@ -72,16 +98,68 @@ def meanM(case, t0, t1):
     return s[sel, 2].mean(), s[sel, 2].std()
 
 
+def blockM(case, t0, t1, nBlocks=5):
+    """M over [t0, t1] and the standard error of that mean from nBlocks
+    block means (M is correlated from row to row)"""
+    try:
+        s = sd.segregation(case)
+    except SystemExit:
+        return None
+    sel = (s[:, 0] >= t0) & (s[:, 0] <= t1)
+    if sel.sum() < 2*nBlocks:
+        return None
+    b = np.array([x.mean() for x in np.array_split(s[sel, 2], nBlocks)])
+    return s[sel, 2].mean(), b.std(ddof=1)/np.sqrt(nBlocks)
+
+
 def fmtM(m):
     return "–" if m is None else "%.3f ± %.3f" % m
 
 
+def neverTable(run, never, rows):
+    """Runs that never blew up: M over the second half of the run on each
+    contact correction against v1912's, in units of their combined
+    standard error"""
+    out = ["", "Runs that never blew up, to %g s: M over t ≥ %g s, ± the standard error "
+           "of that mean (5 block means). ΔM: against v1912's run, and in units of the "
+           "combined standard error." % (never[0][1], never[0][1]/2), "",
+           "| case | contact correction | outcome | max θ | M | ΔM | ΔM / σ |",
+           "|---|---|---|---|---|---|---|"]
+    for name, end, where in never:
+        ref = None
+        for v in VARIANTS:
+            c = os.path.join(run, name, v)
+            if not os.path.isfile(os.path.join(c, "log.blendedMPPICFoam")):
+                continue
+            t = lastTime(c)
+            how = "ran to %.4g s" % t if ended(c) else \
+                ("**%s** at %.4g s" % (failure(c), t) if failure(c) else "running (at %.4g s)" % t)
+            m = blockM(c, end/2, end) if ended(c) else None
+            if v == "v1912":
+                ref = m
+            d = "–"
+            if m is not None and ref is not None and v != "v1912":
+                dm = m[0] - ref[0]
+                d = "%+.3f | %.1f" % (dm, abs(dm)/np.hypot(m[1], ref[1]))
+            else:
+                d = "– | –"
+            out.append("| %s | %s | %s | %.3f | %s | %s |" % (
+                name, LABEL[v], how, maxTheta(c), fmtM(m), d))
+            rows.append("%s %s %d 0 %.6g %.6g %s nan" % (
+                name, v, int(ended(c)), maxTheta(c), t,
+                "nan" if m is None else "%.6g" % m[0]))
+    return "\n".join(out) + "\n"
+
+
 def main():
     run, md, dat = sys.argv[1:4]
-    rows, lines = [], []
+    rows, lines, never = [], [], []
     total = dict((v, [0, 0, 0.0]) for v in VARIANTS)   # runs, blow-ups, max theta
     for entry in open(os.path.join(run, "set")):
         name, tb, end, where = entry.rstrip("\n").split("|")
+        if tb == "-":
+            never.append((name, float(end), where))
+            continue
         tb, end = float(tb), float(end)
         for v in VARIANTS:
             c = os.path.join(run, name, v)
@@ -129,11 +207,23 @@ def main():
         for v in VARIANTS:
             if total[v][0]:
                 f.write("| %s | %d | %d | %.3f |\n" % (LABEL[v], total[v][0], total[v][1], total[v][2]))
-        f.write("\nCases (where each blew up before):\n\n")
+        if never:
+            f.write(neverTable(run, never, rows))
+        f.write("\nCases (where each blew up before, or ran without):\n\n")
         for entry in open(os.path.join(run, "set")):
             name, tb, end, where = entry.rstrip("\n").split("|")
             if os.path.isdir(os.path.join(run, name)):
-                f.write("- `%s`: blew up at %s s in `validation/%s`; run to %g s.\n" % (name, tb, where, float(end)))
+                pt = None
+                for v in VARIANTS:
+                    c = os.path.join(run, name, v)
+                    if os.path.isdir(c):
+                        pt = parcelTheta(c)
+                        if pt is not None:
+                            break
+                f.write("- `%s`: %s in `validation/%s`; run to %g s%s.\n"
+                        % (name, "never blew up" if tb == "-" else "blew up at %s s" % tb,
+                           where, float(end),
+                           "" if pt is None else "; one parcel adds up to %.3f to a cell's θ" % pt))
     with open(dat, "w") as f:
         f.write("# case variant ended blowUps maxTheta lastTime Mbefore Mafter\n")
         f.write("\n".join(rows) + "\n")
