@@ -86,3 +86,13 @@ def read_cloud(case, time, fields=("typeId", "nParticle", "d", "rho", "U"),
     if all(k in out for k in ("nParticle", "rho", "d")):
         out["mass"] = out["nParticle"]*out["rho"]*np.pi/6*out["d"]**3
     return out
+
+
+def read_parcels(case, time, fields, cloud="kinematicCloud"):
+    """read_cloud's fields with each parcel's identity, 'key' (origProcId,
+    origId as one integer), the parcels sorted by it: the same parcels of two
+    runs or two times line up row by row."""
+    out = read_cloud(case, time, tuple(fields) + ("origProcId", "origId"), cloud)
+    out["key"] = out["origProcId"].astype(np.int64)*10**9 + out["origId"].astype(np.int64)
+    order = np.argsort(out["key"])
+    return {k: v[order] for k, v in out.items()}

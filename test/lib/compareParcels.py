@@ -13,10 +13,8 @@ from blendedMPPIC import foamio
 
 
 def load(case, time):
-    c = foamio.read_cloud(case, time, ("origProcId", "origId", "U", "positions"))
-    key = c["origProcId"]*10**9 + c["origId"]
-    order = np.argsort(key)
-    return key[order], c["U"][order], c["positions"][order]
+    c = foamio.read_parcels(case, time, ("U", "positions"))
+    return c["key"], c["U"], c["positions"]
 
 
 a, b, time, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])

@@ -19,9 +19,8 @@ NEAR = 1e-3     # m, half-width of the interface band
 
 
 def load(case, t):
-    c = foamio.read_cloud(case, t, ("origId", "typeId", "positions"))
-    o = np.argsort(c["origId"])
-    return c["typeId"][o], c["positions"][o, 2]
+    c = foamio.read_parcels(case, t, ("typeId", "positions"))
+    return c["typeId"], c["positions"][:, 2]
 
 
 def edges(typ, z, coarse):
