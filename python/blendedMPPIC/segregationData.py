@@ -30,6 +30,20 @@ def segregation(case, cloud="kinematicCloud"):
     return read_table(case, "segregation.dat", cloud)
 
 
+def blockMean(case, t0, t1=None, nBlocks=5, cloud="kinematicCloud"):
+    """M over [t0, t1] (t1 default: the last row) and the standard error of
+    that mean from nBlocks block means (M is correlated row to row, so the
+    rows' own scatter overstates how well the mean is known); None when the
+    window has fewer than 2 nBlocks rows."""
+    S = segregation(case, cloud)
+    t1 = S[-1, 0] if t1 is None else t1
+    m = S[(S[:, 0] >= t0 - 1e-9) & (S[:, 0] <= t1 + 1e-9), 2]
+    if m.size < 2*nBlocks:
+        return None
+    b = np.array([x.mean() for x in np.array_split(m, nBlocks)])
+    return m.mean(), b.std(ddof=1)/np.sqrt(nBlocks)
+
+
 def layers(case, cloud="kinematicCloud"):
     """Columns: Time H x_J(layer 1, bottom) ... x_J(layer K, top)."""
     return read_table(case, "layers.dat", cloud)

@@ -98,68 +98,16 @@ def meanM(case, t0, t1):
     return s[sel, 2].mean(), s[sel, 2].std()
 
 
-def blockM(case, t0, t1, nBlocks=5):
-    """M over [t0, t1] and the standard error of that mean from nBlocks
-    block means (M is correlated from row to row)"""
-    try:
-        s = sd.segregation(case)
-    except SystemExit:
-        return None
-    sel = (s[:, 0] >= t0) & (s[:, 0] <= t1)
-    if sel.sum() < 2*nBlocks:
-        return None
-    b = np.array([x.mean() for x in np.array_split(s[sel, 2], nBlocks)])
-    return s[sel, 2].mean(), b.std(ddof=1)/np.sqrt(nBlocks)
-
-
 def fmtM(m):
     return "–" if m is None else "%.3f ± %.3f" % m
 
 
-def neverTable(run, never, rows):
-    """Runs that never blew up: M over the second half of the run on each
-    contact correction against v1912's, in units of their combined
-    standard error"""
-    out = ["", "Runs that never blew up, to %g s: M over t ≥ %g s, ± the standard error "
-           "of that mean (5 block means). ΔM: against v1912's run, and in units of the "
-           "combined standard error." % (never[0][1], never[0][1]/2), "",
-           "| case | contact correction | outcome | max θ | M | ΔM | ΔM / σ |",
-           "|---|---|---|---|---|---|---|"]
-    for name, end, where in never:
-        ref = None
-        for v in VARIANTS:
-            c = os.path.join(run, name, v)
-            if not os.path.isfile(os.path.join(c, "log.blendedMPPICFoam")):
-                continue
-            t = lastTime(c)
-            how = "ran to %.4g s" % t if ended(c) else \
-                ("**%s** at %.4g s" % (failure(c), t) if failure(c) else "running (at %.4g s)" % t)
-            m = blockM(c, end/2, end) if ended(c) else None
-            if v == "v1912":
-                ref = m
-            d = "–"
-            if m is not None and ref is not None and v != "v1912":
-                dm = m[0] - ref[0]
-                d = "%+.3f | %.1f" % (dm, abs(dm)/np.hypot(m[1], ref[1]))
-            else:
-                d = "– | –"
-            out.append("| %s | %s | %s | %.3f | %s | %s |" % (
-                name, LABEL[v], how, maxTheta(c), fmtM(m), d))
-            rows.append("%s %s %d 0 %.6g %.6g %s nan" % (
-                name, v, int(ended(c)), maxTheta(c), t,
-                "nan" if m is None else "%.6g" % m[0]))
-    return "\n".join(out) + "\n"
-
-
 def main():
     run, md, dat = sys.argv[1:4]
-    rows, lines, never = [], [], []
+    rows, lines = [], []
     total = dict((v, [0, 0, 0.0]) for v in VARIANTS)   # runs, blow-ups, max theta
     for entry in open(os.path.join(run, "set")):
         name, tb, end, where = entry.rstrip("\n").split("|")
-        if tb == "-":
-            never.append((name, float(end), where))
-            continue
         tb, end = float(tb), float(end)
         for v in VARIANTS:
             c = os.path.join(run, name, v)
@@ -207,9 +155,7 @@ def main():
         for v in VARIANTS:
             if total[v][0]:
                 f.write("| %s | %d | %d | %.3f |\n" % (LABEL[v], total[v][0], total[v][1], total[v][2]))
-        if never:
-            f.write(neverTable(run, never, rows))
-        f.write("\nCases (where each blew up before, or ran without):\n\n")
+        f.write("\nCases (where each blew up before):\n\n")
         for entry in open(os.path.join(run, "set")):
             name, tb, end, where = entry.rstrip("\n").split("|")
             if os.path.isdir(os.path.join(run, name)):
@@ -220,9 +166,8 @@ def main():
                         pt = parcelTheta(c)
                         if pt is not None:
                             break
-                f.write("- `%s`: %s in `validation/%s`; run to %g s%s.\n"
-                        % (name, "never blew up" if tb == "-" else "blew up at %s s" % tb,
-                           where, float(end),
+                f.write("- `%s`: blew up at %s s in `validation/%s`; run to %g s%s.\n"
+                        % (name, tb, where, float(end),
                            "" if pt is None else "; one parcel adds up to %.3f to a cell's θ" % pt))
     with open(dat, "w") as f:
         f.write("# case variant ended blowUps maxTheta lastTime Mbefore Mafter\n")

@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Runs that never blew up: the same run on two contact corrections, M over
+a window, each mean with its standard error from block means
+(segregationData.blockMean), their difference in units of the combined
+error:
+
+    unchanged.py <out.md> <title> <t0> <labelA> <labelB> <name>=<caseA>:<caseB> ...
+
+A run missing or not ended on either side is listed as such."""
+import os
+import sys
+import numpy as np
+from blendedMPPIC import segregationData as sd
+
+
+def ended(case):
+    log = os.path.join(case, "log.blendedMPPICFoam")
+    return os.path.isfile(log) and any(l.startswith("End") for l in open(log, errors="replace"))
+
+
+def maxTheta(case):
+    m = 0.0
+    for line in open(os.path.join(case, "log.blendedMPPICFoam"), errors="replace"):
+        if "Max cell volume fraction" in line:
+            m = max(m, float(line.split()[-1]))
+    return m
+
+
+out, title, t0, la, lb = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4], sys.argv[5]
+lines = ["# " + title, "",
+         "M over t ≥ %g s, ± the standard error of that mean from 5 block means; "
+         "ΔM = %s − %s, and |ΔM| over the combined standard error. Max θ: the "
+         "largest cell volume fraction of any step." % (t0, lb, la), "",
+         "| run | M, %s | M, %s | ΔM | \\|ΔM\\| / σ | max θ, %s / %s |" % (la, lb, la, lb),
+         "|---|---|---|---|---|---|"]
+for arg in sys.argv[6:]:
+    name, cases = arg.split("=", 1)
+    a, b = cases.split(":")
+    if not (ended(a) and ended(b)):
+        lines.append("| %s | %s | %s | – | – | – |" % (
+            name, "ended" if ended(a) else "did not end", "ended" if ended(b) else "did not end"))
+        continue
+    ma, mb = sd.blockMean(a, t0), sd.blockMean(b, t0)
+    d = mb[0] - ma[0]
+    lines.append("| %s | %.3f ± %.3f | %.3f ± %.3f | %+.3f | %.1f | %.2f / %.2f |" % (
+        name, ma[0], ma[1], mb[0], mb[1], d, abs(d)/np.hypot(ma[1], mb[1]),
+        maxTheta(a), maxTheta(b)))
+open(out, "w").write("\n".join(lines) + "\n")
+print(open(out).read())
