@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Runs that never blew up: the same run on two contact corrections, M over
+"""The same run on two settings (runs that never blew up on two contact
+corrections; BAM with and without an option), M over
 a window, each mean with its standard error from block means
 (segregationData.blockMean), their difference in units of the combined
 error:
