@@ -121,6 +121,20 @@ EnumType readChoice
     return names.get(value);
 }
 
+//- An optional word that names one of names, deflt when it is absent
+template<class EnumType>
+EnumType readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names,
+    const string& what,
+    const EnumType deflt
+)
+{
+    return dict.found(key) ? readChoice(dict, key, names, what) : deflt;
+}
+
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -18,6 +18,20 @@ License
 #include "BoundedImplicit.H"
 #include "readInRange.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::Enum
+<
+    typename Foam::PackingModels::BoundedImplicit<CloudType>::density
+>
+Foam::PackingModels::BoundedImplicit<CloudType>::densityNames
+({
+    { density::mass, "mass" },
+    { density::volume, "volume" },
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
@@ -63,28 +77,6 @@ Foam::PackingModels::BoundedImplicit<CloudType>::cellWidths
 }
 
 
-template<class CloudType>
-bool Foam::PackingModels::BoundedImplicit<CloudType>::readVolumeDensity
-(
-    const dictionary& coeffs
-)
-{
-    if (!coeffs.found("densityAverage"))
-    {
-        return false;
-    }
-    const word value(coeffs.get<word>("densityAverage"));
-    if (value != "mass" && value != "volume")
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "densityAverage " << value << " in " << coeffs.name()
-            << " is not a density average; allowed mass (v1912's, the"
-            << " default), volume" << exit(FatalIOError);
-    }
-    return value == "volume";
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -106,7 +98,15 @@ Foam::PackingModels::BoundedImplicit<CloudType>::BoundedImplicit
         readInRange(coeffs_, "maxCorrectionCo", 0.5, allowedRange{0, 1, false, false})
     ),
     delta_(cellWidths(owner.mesh())),
-    volumeDensity_(readVolumeDensity(coeffs_)),
+    volumeDensity_
+    (
+        readChoice
+        (
+            coeffs_, "densityAverage", densityNames, "a density average",
+            density::mass
+        )
+     == density::volume
+    ),
     limiting_(),
     uAverage_(nullptr)
 {

@@ -106,6 +106,7 @@ SourceFiles
 #include "CorrectionLimitingMethod.H"
 #include "AveragingMethod.H"
 #include "parcelRequests.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -164,11 +165,18 @@ class BoundedImplicit
         //- Smallest width of each cell
         static tmp<scalarField> cellWidths(const fvMesh& mesh);
 
-        //- Whether densityAverage is volume (false: mass, the default)
-        static bool readVolumeDensity(const dictionary& coeffs);
-
 
 public:
+
+    //- The density the stress gradient is divided by: v1912's
+    //  sum(m rho)/sum(m), or sum(m)/sum(V)
+    enum class density
+    {
+        mass,
+        volume
+    };
+
+    static const Enum<density> densityNames;
 
     //- Runtime type information
     TypeName("boundedImplicit");
