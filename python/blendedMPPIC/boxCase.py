@@ -13,8 +13,9 @@ of U.air to the parcels, default cellPoint), gravity, packing (a
 preset name or 'file:<path>' with the packingModel entries), damping,
 isotropy, averaging, packedDamping and faceCrossingLimit (on | off, for the
 bam-* presets), stress (the particle stress model: HarrisCrighton,
-boundedHarrisCrighton), wallImpulse, maxCo and limiting (for
-boundedImplicit, also as BAM's inner model), rho (particle density), seed, and per type i = 0, 1, ...:
+boundedHarrisCrighton), wallImpulse, maxCo, limiting and densityAverage
+(for boundedImplicit, also as BAM's inner model; densityAverage: left out
+when empty, the default), rho (particle density), seed, and per type i = 0, 1, ...:
 d<i> (diameter), n<i> (parcels), np<i> (nParticle), z<i> (zmin zmax of the
 region, m), with the parcels placed uniformly at random (seeded) in it,
 U<i> (initial velocity "ux uy uz") and SOI<i> (injection time, s).
@@ -35,7 +36,7 @@ DEFAULTS = dict(
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
     topInteraction="rebound", e="0.97", packedDamping="off", faceCrossingLimit="off",
     interpU="cellPoint", stress="HarrisCrighton", wallImpulse="on", maxCo="0.5",
-    limiting="none",
+    limiting="none", densityAverage="",
 )
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -84,7 +85,7 @@ IMPLICIT = """%(name)sCoeffs
 
 BOUNDS = """        wallImpulse     %(wallImpulse)s;
         maxCorrectionCo %(maxCo)s;
-%(limiting)s"""
+%(density)s%(limiting)s"""
 
 
 def forces_entries(drag):
@@ -110,7 +111,9 @@ def packing_entries(p):
     stress = STRESS % p
     limiting = "" if p["limiting"] == "none" else \
         "        correctionLimitingMethod { type %s; e 0.9; }\n" % p["limiting"]
-    bounds = BOUNDS % dict(p, limiting=limiting)
+    density = "" if not p["densityAverage"] else \
+        "        densityAverage  %s;\n" % p["densityAverage"]
+    bounds = BOUNDS % dict(p, limiting=limiting, density=density)
     coeffs = {"explicit": EXPLICIT % dict(stress=stress),
               "implicit": IMPLICIT % dict(name="implicit", stress=stress,
                                           applyGravity=p["applyGravity"], bounds=""),
