@@ -120,6 +120,27 @@ def blowups(case, factor=1e6, log="log.blendedMPPICFoam"):
     return [t[i] for i in starts]
 
 
+def ended(case, log="log.blendedMPPICFoam"):
+    """Whether the solver finished the run (its log has End); False when
+    there is no log."""
+    path = os.path.join(case, log)
+    if not os.path.isfile(path):
+        return False
+    with open(path, errors="replace") as f:
+        return any(line.startswith("End") for line in f)
+
+
+def maxTheta(case, log="log.blendedMPPICFoam"):
+    """The largest cell volume fraction of any step (v1912's 'Max cell
+    volume fraction' lines of the solver's log); 0 when there are none."""
+    m = 0.0
+    with open(os.path.join(case, log), errors="replace") as f:
+        for line in f:
+            if "Max cell volume fraction" in line:
+                m = max(m, float(line.split()[-1]))
+    return m
+
+
 def stoppedByGuard(case, log="log.blendedMPPICFoam"):
     """Whether the solver's maxParcelSpeed guard stopped the run."""
     path = os.path.join(case, log)

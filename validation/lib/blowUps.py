@@ -59,20 +59,6 @@ def lastTime(case):
     return t
 
 
-def maxTheta(case):
-    m = 0.0
-    with open(os.path.join(case, "log.blendedMPPICFoam"), errors="replace") as f:
-        for line in f:
-            if "Max cell volume fraction" in line:
-                m = max(m, float(line.split()[-1]))
-    return m
-
-
-def ended(case):
-    with open(os.path.join(case, "log.blendedMPPICFoam"), errors="replace") as f:
-        return any(line.startswith("End") for line in f)
-
-
 def failure(case):
     """What stopped a run that did not end: the guard, a floating point
     exception, another fatal error, or None (still running)."""
@@ -116,8 +102,8 @@ def main():
             b = sd.blowups(c)
             guard = sd.stoppedByGuard(c)
             t = lastTime(c)
-            why = None if ended(c) else failure(c)
-            if ended(c):
+            why = None if sd.ended(c) else failure(c)
+            if sd.ended(c):
                 how = "ran to %.4g s" % t
             elif why:
                 how = "**%s** at %.4g s" % (why, t)
@@ -126,17 +112,17 @@ def main():
             # a failure counts as a blow-up even where the energy did not
             # jump first (a floating point exception in the stress solve)
             nb = max(len(b), 1 if why else 0)
-            th = maxTheta(c)
+            th = sd.maxTheta(c)
             before = meanM(c, tb/2, tb)
             after = meanM(c, tb + 1e-9, end)
-            if ended(c) or why:     # the summary counts finished runs only
+            if sd.ended(c) or why:     # the summary counts finished runs only
                 total[v][0] += 1
                 total[v][1] += nb
                 total[v][2] = max(total[v][2], th)
             lines.append("| %s | %s | %s | %d | %.3f | %s | %s |" % (
                 name, LABEL[v], how, nb, th, fmtM(before), fmtM(after)))
             rows.append("%s %s %d %d %.6g %.6g %s %s" % (
-                name, v, int(ended(c)), nb, th, t,
+                name, v, int(sd.ended(c)), nb, th, t,
                 "nan" if before is None else "%.6g" % before[0],
                 "nan" if after is None else "%.6g" % after[0]))
     with open(md, "w") as f:

@@ -8,23 +8,9 @@ error:
     unchanged.py <out.md> <title> <t0> <labelA> <labelB> <name>=<caseA>:<caseB> ...
 
 A run missing or not ended on either side is listed as such."""
-import os
 import sys
 import numpy as np
 from blendedMPPIC import segregationData as sd
-
-
-def ended(case):
-    log = os.path.join(case, "log.blendedMPPICFoam")
-    return os.path.isfile(log) and any(l.startswith("End") for l in open(log, errors="replace"))
-
-
-def maxTheta(case):
-    m = 0.0
-    for line in open(os.path.join(case, "log.blendedMPPICFoam"), errors="replace"):
-        if "Max cell volume fraction" in line:
-            m = max(m, float(line.split()[-1]))
-    return m
 
 
 out, title, t0, la, lb = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4], sys.argv[5]
@@ -37,14 +23,14 @@ lines = ["# " + title, "",
 for arg in sys.argv[6:]:
     name, cases = arg.split("=", 1)
     a, b = cases.split(":")
-    if not (ended(a) and ended(b)):
+    if not (sd.ended(a) and sd.ended(b)):
         lines.append("| %s | %s | %s | – | – | – |" % (
-            name, "ended" if ended(a) else "did not end", "ended" if ended(b) else "did not end"))
+            name, "ended" if sd.ended(a) else "did not end", "ended" if sd.ended(b) else "did not end"))
         continue
     ma, mb = sd.blockMean(a, t0), sd.blockMean(b, t0)
     d = mb[0] - ma[0]
     lines.append("| %s | %.3f ± %.3f | %.3f ± %.3f | %+.3f | %.1f | %.2f / %.2f |" % (
         name, ma[0], ma[1], mb[0], mb[1], d, abs(d)/np.hypot(ma[1], mb[1]),
-        maxTheta(a), maxTheta(b)))
+        sd.maxTheta(a), sd.maxTheta(b)))
 open(out, "w").write("\n".join(lines) + "\n")
 print(open(out).read())
