@@ -93,7 +93,23 @@ def describe(label, r):
                "conserved" if r["conserved"] else "CHANGED"))
 
 
-def blowups(case, factor=1e6, log="log.blendedMPPICFoam"):
+def solver_log(case):
+    """The solver's log of a case, log.<application of system/controlDict>
+    as RunFunctions names it (log.blendedMPPICFoam, log.MPPICFoam,
+    log.DPMFoam); log.blendedMPPICFoam when the controlDict names none."""
+    app = "blendedMPPICFoam"
+    path = os.path.join(case, "system", "controlDict")
+    if os.path.isfile(path):
+        with open(path, errors="replace") as f:
+            for line in f:
+                words = line.replace(";", " ").split()
+                if len(words) >= 2 and words[0] == "application":
+                    app = words[1]
+                    break
+    return os.path.join(case, "log." + app)
+
+
+def blowups(case, factor=1e6, log=None):
     """Times at which the cloud's linear kinetic energy in the solver's log
     jumped above factor times its median over the run (1e6: a thousand
     times the typical rms speed of the parcels): steps where a cell
@@ -101,7 +117,7 @@ def blowups(case, factor=1e6, log="log.blendedMPPICFoam"):
     (the run then goes on and the bed re-settles).  One time per event
     (the first step of each excursion above the threshold); [] if the log
     is missing or has no energies."""
-    path = os.path.join(case, log)
+    path = os.path.join(case, log) if log else solver_log(case)
     if not os.path.isfile(path):
         return []
     t, ke, now = [], [], None
@@ -120,30 +136,31 @@ def blowups(case, factor=1e6, log="log.blendedMPPICFoam"):
     return [t[i] for i in starts]
 
 
-def ended(case, log="log.blendedMPPICFoam"):
+def ended(case, log=None):
     """Whether the solver finished the run (its log has End); False when
     there is no log."""
-    path = os.path.join(case, log)
+    path = os.path.join(case, log) if log else solver_log(case)
     if not os.path.isfile(path):
         return False
     with open(path, errors="replace") as f:
         return any(line.startswith("End") for line in f)
 
 
-def maxTheta(case, log="log.blendedMPPICFoam"):
+def maxTheta(case, log=None):
     """The largest cell volume fraction of any step (v1912's 'Max cell
     volume fraction' lines of the solver's log); 0 when there are none."""
     m = 0.0
-    with open(os.path.join(case, log), errors="replace") as f:
+    with open(os.path.join(case, log) if log else solver_log(case),
+              errors="replace") as f:
         for line in f:
             if "Max cell volume fraction" in line:
                 m = max(m, float(line.split()[-1]))
     return m
 
 
-def stoppedByGuard(case, log="log.blendedMPPICFoam"):
+def stoppedByGuard(case, log=None):
     """Whether the solver's maxParcelSpeed guard stopped the run."""
-    path = os.path.join(case, log)
+    path = os.path.join(case, log) if log else solver_log(case)
     if not os.path.isfile(path):
         return False
     with open(path, errors="replace") as f:

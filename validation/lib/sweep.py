@@ -15,7 +15,7 @@ folder).  U_mf values are drawn as labelled vertical lines, reference
 values of M (e.g. a CFD-DEM run, with its own window) as black points.
 -table: only M_vs_U.png, drawn again from a committed results.dat (its
 runs need not be there).
-Only the runs of the models bam and stock count (run/ may hold others).  Runs still
+Only the runs of the models bam, stock and mppic count (run/ may hold others).  Runs still
 changing over the window show as a large standard deviation and in dM/dt:
 see M_vs_t.png before reading M_vs_U.png as steady.  Blow-ups of a run
 (segregationData.blowups) are listed under the table."""
@@ -56,7 +56,7 @@ def plotMvsU(rows, t0, title, umf, refs):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     models = sorted(set(r["model"] for r in rows))
-    colour = {m: c for m, c in zip(models, ("C0", "C3", "C2", "C1"))}
+    colour = {m: {"bam": "C0", "stock": "C3", "mppic": "C2"}.get(m, "C1") for m in models}
     fig, ax = plt.subplots(figsize=(8, 4))
     for m in models:
         R = [r for r in rows if r["model"] == m]
@@ -100,7 +100,7 @@ def main():
     umf, refs = marks(sys.argv[4:])
     rows, early = [], []
     for model, U, d in runs(run_dir):
-        if model not in ("bam", "stock"):
+        if model not in ("bam", "stock", "mppic"):
             continue
         try:
             S = s.segregation(d)

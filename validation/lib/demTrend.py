@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""The trend of a scene's CFD-DEM comparison over U: for every U with a DEM
+table (data/dem-U<U>), the DEM and each MP-PIC model (run/<name>-U<U>) over
+their windows, as demCompare compares them one U at a time:
+
+    demTrend.py <t0> <t0mp>:<t1mp> <title> <name>=<label> ...
+
+Run from a DEM folder.  DEM window: t0 to the end of its table; MP-PIC
+window: t0mp to t1mp.  Writes trend.md (M ± sd and dM/dt at each U, the U
+where each model separates most, i.e. has the least M, and whether M rises
+again above it) and M_vs_U.png (DEM as black points)."""
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+from compareRuns import summarise
+
+
+def main():
+    t0 = float(sys.argv[1])
+    w0, w1 = map(float, sys.argv[2].split(":"))
+    title = sys.argv[3]
+    models = [a.split("=", 1) for a in sys.argv[4:]]
+    Us = sorted(float(re.sub(r".*-U", "", d)) for d in glob.glob("data/dem-U*"))
+    if not Us:
+        raise SystemExit("demTrend.py: no data/dem-U* here")
+    table = {}
+    for U in Us:
+        table[("dem", U)] = summarise("DEM", "data/dem-U%g" % U, t0)
+        for name, label in models:
+            case = "run/%s-U%g" % (name, U)
+            if os.path.isdir(case):
+                table[(name, U)] = summarise(label, case, w0, w1)
+    names = [("dem", "DEM (DPMFoam)")] + models
+
+    out = ["| model | " + " | ".join("U %g m/s" % U for U in Us) +
+           " | least M at | re-mixes above it |",
+           "|---|" + "---|"*len(Us) + "---|---|"]
+    for name, label in names:
+        cells, Ms = [], []
+        for U in Us:
+            r = table.get((name, U))
+            if r is None or r["n"] == 0:
+                cells.append("–")
+                continue
+            steady = "" if abs(r["drift"]) <= 0.03 else "*"
+            cells.append("%.3f ± %.3f%s" % (r["M"], r["Msd"], steady))
+            Ms.append((U, r["M"], r["Msd"]))
+        least = remix = "–"
+        if len(Ms) >= 2:
+            i = int(np.argmin([m for _, m, _ in Ms]))
+            least = "%g m/s" % Ms[i][0]
+            if i == len(Ms) - 1:
+                remix = "no (least M at the highest U)"
+            else:
+                rise = max(m for _, m, _ in Ms[i + 1:]) - Ms[i][1]
+                noise = max(sd for _, _, sd in Ms)
+                remix = ("yes, by %.2f" % rise if rise > noise else
+                         "no (rises by %.2f, within the sd %.2f)" % (rise, noise))
+        out.append("| %s | %s | %s | %s |" % (label, " | ".join(cells), least, remix))
+    out.append("")
+    out.append("M ± sd over each run's window (DEM: t ≥ %g s to its end; "
+               "MP-PIC: %g–%g s); * marks a window with |dM/dt| > 0.03 per second."
+               % (t0, w0, w1))
+    open("trend.md", "w").write("\n".join(out) + "\n")
+    print("\n".join(out))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for i, (name, label) in enumerate(names):
+        pts = [(U, table[(name, U)]["M"], table[(name, U)]["Msd"]) for U in Us
+               if (name, U) in table and table[(name, U)]["n"] > 0]
+        if not pts:
+            continue
+        U, M, sd = map(np.array, zip(*pts))
+        if name == "dem":
+            ax.errorbar(U, M, sd, fmt="ko", ms=7, capsize=3, label=label, zorder=5)
+        else:
+            ax.errorbar(U, M, sd, fmt="o-", color="C%d" % (i - 1), capsize=3, label=label)
+    ax.axhline(1, color="grey", lw=0.5)
+    ax.set_xlabel("U (m/s)")
+    ax.set_ylabel("mixing index M")
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig("M_vs_U.png", dpi=110)
+
+
+if __name__ == "__main__":
+    main()
