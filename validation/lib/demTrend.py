@@ -8,7 +8,8 @@ their windows, as demCompare compares them one U at a time:
 Run from a DEM folder.  DEM window: t0 to the end of its table; MP-PIC
 window: t0mp to t1mp.  Writes trend.md (M ± sd and dM/dt at each U, the U
 where each model separates most, i.e. has the least M, and whether M rises
-again above it) and M_vs_U.png (DEM as black points)."""
+again above it; and the rms of each model's layer profile against the
+DEM's, at each U and on average) and M_vs_U.png (DEM as black points)."""
 import glob
 import os
 import re
@@ -61,6 +62,24 @@ def main():
                 remix = ("yes, by %.2f" % rise if rise > noise else
                          "no (rises by %.2f, within the sd %.2f)" % (rise, noise))
         out.append("| %s | %s | %s | %s |" % (label, " | ".join(cells), least, remix))
+    out.append("")
+    out.append("Layer profile against the DEM's (rms over the layers of the "
+               "jetsam-fraction difference, each averaged over its window):")
+    out.append("")
+    out.append("| model | " + " | ".join("U %g m/s" % U for U in Us) + " | mean |")
+    out.append("|---|" + "---|"*len(Us) + "---|")
+    for name, label in models:
+        rms = []
+        for U in Us:
+            r, d = table.get((name, U)), table[("dem", U)]
+            if r is None or r["profile"] is None or d["profile"] is None:
+                rms.append(None)
+                continue
+            rms.append(float(np.sqrt(np.mean((r["profile"] - d["profile"])**2))))
+        got = [x for x in rms if x is not None]
+        out.append("| %s | %s | %s |" % (
+            label, " | ".join("–" if x is None else "%.3f" % x for x in rms),
+            "%.3f (%d of %d U)" % (np.mean(got), len(got), len(Us)) if got else "–"))
     out.append("")
     out.append("M ± sd over each run's window (DEM: t ≥ %g s to its end; "
                "MP-PIC: %g–%g s); * marks a window with |dM/dt| > 0.03 per second."
