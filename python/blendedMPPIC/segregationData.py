@@ -158,6 +158,30 @@ def maxTheta(case, log=None):
     return m
 
 
+def phiStats(case, t0, t1=float("inf"), log=None):
+    """BAM's blending over t0 <= t <= t1 from the solver's log (its
+    'Blended acceleration: mean phi = .., fraction of parcels at phi = 1:
+    ..' lines): the mean over the steps of the mean phi and of the fraction
+    of parcels at phi = 1; None when the log has no such lines (a stock
+    run, MPPICFoam, DEM)."""
+    path = os.path.join(case, log) if log else solver_log(case)
+    if not os.path.isfile(path):
+        return None
+    mean, full, now = [], [], None
+    with open(path, errors="replace") as f:
+        for line in f:
+            if line.startswith("Time = "):
+                now = float(line.split()[2])
+            elif "Blended acceleration: mean phi" in line and now is not None \
+                    and t0 - 1e-9 <= now <= t1 + 1e-9:
+                words = line.replace(",", " ").split()
+                mean.append(float(words[words.index("=") + 1]))
+                full.append(float(words[-1]))
+    if not mean:
+        return None
+    return float(np.mean(mean)), float(np.mean(full))
+
+
 def stoppedByGuard(case, log=None):
     """Whether the solver's maxParcelSpeed guard stopped the run."""
     path = os.path.join(case, log) if log else solver_log(case)

@@ -8,9 +8,11 @@ For each run, from its segregation tables: M averaged over t0 <= t <= t1
 common one) and its standard deviation over the rows, its drift dM/dt (the
 least-squares slope over the window: steady when |dM/dt| <= 0.03 per
 second), the layer profile averaged over the same rows, the mean bed height
-H, whether the parcel counts stayed, and how far the run got.  Writes a
+H, BAM's mean phi and fraction of parcels at phi = 1 over the window (from
+its log), whether the parcel counts stayed, and how far the run got.  Writes a
 markdown table (out.md) and a PNG: M over time for all runs (each run's
 window drawn bold) and the window-averaged layer profiles."""
+import os
 import sys
 
 import numpy as np
@@ -33,7 +35,8 @@ def summarise(label, case, t0, t1=float("inf")):
         Msd=S[w, 2].std() if w.any() else np.nan,
         H=S[w, 1].mean() if w.any() else np.nan,
         profile=L[wl, 2:].mean(axis=0) if wl.any() else None,
-        n=int(w.sum()), conserved=bool((counts == counts[0]).all()))
+        n=int(w.sum()), conserved=bool((counts == counts[0]).all()),
+        phi=s.phiStats(case, t0, t1) if os.path.isdir(case) else None)
 
 
 def main():
@@ -48,14 +51,15 @@ def main():
             w0, w1 = map(float, own.split(":"))
         rows.append(summarise(label, case, w0, w1))
 
-    out = ["| run | simulated to [s] | window [s] | rows | M (mean ± sd) | dM/dt [1/s] | H [m] | jetsam fraction per layer, bottom to top | parcel counts |",
-           "|---|---|---|---|---|---|---|---|---|"]
+    out = ["| run | simulated to [s] | window [s] | rows | M (mean ± sd) | dM/dt [1/s] | H [m] | jetsam fraction per layer, bottom to top | BAM: mean φ, at φ = 1 | parcel counts |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         prof = " ".join("%.2f" % x for x in r["profile"]) if r["profile"] is not None else "-"
         steady = "" if abs(r["drift"]) <= 0.03 else " (not steady)"
-        out.append("| %s | %.2f | %.2f–%.2f | %d | %.3f ± %.3f | %+.3f%s | %.3f | %s | %s |" % (
+        phi = "%.2f, %.2f" % r["phi"] if r["phi"] else "–"
+        out.append("| %s | %.2f | %.2f–%.2f | %d | %.3f ± %.3f | %+.3f%s | %.3f | %s | %s | %s |" % (
             r["label"], r["tEnd"], r["t0"], r["t1"], r["n"], r["M"], r["Msd"],
-            r["drift"], steady, r["H"], prof,
+            r["drift"], steady, r["H"], prof, phi,
             "conserved" if r["conserved"] else "CHANGED"))
     open(md, "w").write("\n".join(out) + "\n")
     print("\n".join(out))
