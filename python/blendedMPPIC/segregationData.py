@@ -109,6 +109,21 @@ def solver_log(case):
     return os.path.join(case, "log." + app)
 
 
+def _log_path(case, log):
+    """log (a file name in case) or, when it is None, the solver's log."""
+    return os.path.join(case, log) if log else solver_log(case)
+
+
+# A window is steady when its least-squares trend of M is at most this (per
+# second): the validation's criterion for a mean worth comparing
+STEADY = 0.03
+
+
+def trend(t, m):
+    """The least-squares slope of m over t; nan with fewer than 3 points."""
+    return np.polyfit(t, m, 1)[0] if len(t) > 2 else np.nan
+
+
 def blowups(case, factor=1e6, log=None):
     """Times at which the cloud's linear kinetic energy in the solver's log
     jumped above factor times its median over the run (1e6: a thousand
@@ -117,7 +132,7 @@ def blowups(case, factor=1e6, log=None):
     (the run then goes on and the bed re-settles).  One time per event
     (the first step of each excursion above the threshold); [] if the log
     is missing or has no energies."""
-    path = os.path.join(case, log) if log else solver_log(case)
+    path = _log_path(case, log)
     if not os.path.isfile(path):
         return []
     t, ke, now = [], [], None
@@ -139,7 +154,7 @@ def blowups(case, factor=1e6, log=None):
 def ended(case, log=None):
     """Whether the solver finished the run (its log has End); False when
     there is no log."""
-    path = os.path.join(case, log) if log else solver_log(case)
+    path = _log_path(case, log)
     if not os.path.isfile(path):
         return False
     with open(path, errors="replace") as f:
@@ -150,8 +165,7 @@ def maxTheta(case, log=None):
     """The largest cell volume fraction of any step (v1912's 'Max cell
     volume fraction' lines of the solver's log); 0 when there are none."""
     m = 0.0
-    with open(os.path.join(case, log) if log else solver_log(case),
-              errors="replace") as f:
+    with open(_log_path(case, log), errors="replace") as f:
         for line in f:
             if "Max cell volume fraction" in line:
                 m = max(m, float(line.split()[-1]))
@@ -164,7 +178,7 @@ def phiStats(case, t0, t1=float("inf"), log=None):
     ..' lines): the mean over the steps of the mean phi and of the fraction
     of parcels at phi = 1; None when the log has no such lines (a stock
     run, MPPICFoam, DEM)."""
-    path = os.path.join(case, log) if log else solver_log(case)
+    path = _log_path(case, log)
     if not os.path.isfile(path):
         return None
     mean, full, now = [], [], None
@@ -184,7 +198,7 @@ def phiStats(case, t0, t1=float("inf"), log=None):
 
 def stoppedByGuard(case, log=None):
     """Whether the solver's maxParcelSpeed guard stopped the run."""
-    path = os.path.join(case, log) if log else solver_log(case)
+    path = _log_path(case, log)
     if not os.path.isfile(path):
         return False
     with open(path, errors="replace") as f:

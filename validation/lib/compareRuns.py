@@ -12,7 +12,6 @@ H, BAM's mean phi and fraction of parcels at phi = 1 over the window (from
 its log), whether the parcel counts stayed, and how far the run got.  Writes a
 markdown table (out.md) and a PNG: M over time for all runs (each run's
 window drawn bold) and the window-averaged layer profiles."""
-import os
 import sys
 
 import numpy as np
@@ -31,12 +30,12 @@ def summarise(label, case, t0, t1=float("inf")):
         label=label, case=case, S=S, L=L, tEnd=S[-1, 0],
         t0=t0, t1=min(t1, S[-1, 0]),
         M=S[w, 2].mean() if w.any() else np.nan,
-        drift=np.polyfit(S[w, 0], S[w, 2], 1)[0] if w.sum() > 2 else np.nan,
+        drift=s.trend(S[w, 0], S[w, 2]),
         Msd=S[w, 2].std() if w.any() else np.nan,
         H=S[w, 1].mean() if w.any() else np.nan,
         profile=L[wl, 2:].mean(axis=0) if wl.any() else None,
         n=int(w.sum()), conserved=bool((counts == counts[0]).all()),
-        phi=s.phiStats(case, t0, t1) if os.path.isdir(case) else None)
+        phi=s.phiStats(case, t0, t1))
 
 
 def main():
@@ -55,7 +54,7 @@ def main():
            "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         prof = " ".join("%.2f" % x for x in r["profile"]) if r["profile"] is not None else "-"
-        steady = "" if abs(r["drift"]) <= 0.03 else " (not steady)"
+        steady = "" if abs(r["drift"]) <= s.STEADY else " (not steady)"
         phi = "%.2f, %.2f" % r["phi"] if r["phi"] else "–"
         out.append("| %s | %.2f | %.2f–%.2f | %d | %.3f ± %.3f | %+.3f%s | %.3f | %s | %s | %s |" % (
             r["label"], r["tEnd"], r["t0"], r["t1"], r["n"], r["M"], r["Msd"],

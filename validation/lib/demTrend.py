@@ -17,6 +17,7 @@ import sys
 
 import numpy as np
 
+from blendedMPPIC import segregationData as s
 from compareRuns import summarise
 
 
@@ -47,7 +48,7 @@ def main():
             if r is None or r["n"] == 0:
                 cells.append("–")
                 continue
-            steady = "" if abs(r["drift"]) <= 0.03 else "*"
+            steady = "" if abs(r["drift"]) <= s.STEADY else "*"
             cells.append("%.3f ± %.3f%s" % (r["M"], r["Msd"], steady))
             Ms.append((U, r["M"], r["Msd"]))
         least = remix = "–"
@@ -82,8 +83,8 @@ def main():
             "%.3f (%d of %d U)" % (np.mean(got), len(got), len(Us)) if got else "–"))
     out.append("")
     out.append("M ± sd over each run's window (DEM: t ≥ %g s to its end; "
-               "MP-PIC: %g–%g s); * marks a window with |dM/dt| > 0.03 per second."
-               % (t0, w0, w1))
+               "MP-PIC: %g–%g s); * marks a window with |dM/dt| > %g per second."
+               % (t0, w0, w1, s.STEADY))
     open("trend.md", "w").write("\n".join(out) + "\n")
     print("\n".join(out))
 

@@ -114,7 +114,7 @@ def main():
             continue
         # The trend over the window (least squares): a run still
         # separating or re-mixing shows here, not in the mean
-        slope = np.polyfit(S[w, 0], S[w, 2], 1)[0] if w.sum() > 2 else np.nan
+        slope = s.trend(S[w, 0], S[w, 2])
         rows.append(dict(model=model, U=U, case=d, S=S, L=L,
                          M=S[w, 2].mean(), sd=S[w, 2].std(), n=int(w.sum()),
                          slope=slope, tEnd=S[-1, 0],
