@@ -38,6 +38,14 @@ def summarise(label, case, t0, t1=float("inf")):
         phi=s.phiStats(case, t0, t1))
 
 
+def profileRms(r, ref):
+    """The rms over the layers of the difference between two window-averaged
+    jetsam profiles (summarise's), None if either has no rows."""
+    if r["profile"] is None or ref["profile"] is None:
+        return None
+    return float(np.sqrt(np.mean((r["profile"] - ref["profile"])**2)))
+
+
 def main():
     md, png, window, title = sys.argv[1:5]
     t0, t1 = (list(map(float, window.split(":"))) + [float("inf")])[:2]

@@ -18,7 +18,7 @@ import sys
 import numpy as np
 
 from blendedMPPIC import segregationData as s
-from compareRuns import summarise
+from compareRuns import profileRms, summarise
 
 
 def main():
@@ -72,11 +72,8 @@ def main():
     for name, label in models:
         rms = []
         for U in Us:
-            r, d = table.get((name, U)), table[("dem", U)]
-            if r is None or r["profile"] is None or d["profile"] is None:
-                rms.append(None)
-                continue
-            rms.append(float(np.sqrt(np.mean((r["profile"] - d["profile"])**2))))
+            r = table.get((name, U))
+            rms.append(None if r is None else profileRms(r, table[("dem", U)]))
         got = [x for x in rms if x is not None]
         out.append("| %s | %s | %s |" % (
             label, " | ".join("–" if x is None else "%.3f" % x for x in rms),

@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""The calibration's constraints A2 and A3 (constraintRuns) of each variant:
+
+    constraints.py <dir> <name> ...
+
+<dir>/A2-<name>/ (packedColumn) and <dir>/A3-<name>/ (settlingColumn): how
+far each one's layer profile moves over its window, against the 3-sigma
+bound of a random reshuffle of parcels across the layer boundaries
+(segregationData.drift), as test/packedColumn and test/settlingColumn
+assert it.  A3's window starts at 0.8 s, when its sediment is packed."""
+import os
+import sys
+
+from blendedMPPIC import segregationData as sd
+
+# the check, the start of its window (s)
+CONSTRAINTS = (("A2", 0.0), ("A3", 0.8))
+
+
+def check(d, name):
+    """{check: drift} for the runs of one variant that are there."""
+    got = {}
+    for c, t0 in CONSTRAINTS:
+        case = os.path.join(d, "%s-%s" % (c, name))
+        if os.path.isdir(case):
+            got[c] = sd.drift(case, t0)
+    return got
+
+
+def passes(r):
+    return r["drift"] <= r["tol"]
+
+
+def cell(r):
+    return "%.3f (%.3f): %s" % (r["drift"], r["tol"], "passes" if passes(r) else "FAILS")
+
+
+def main():
+    d, names = sys.argv[1], sys.argv[2:]
+    print("| variant | " + " | ".join("%s: profile moves (bound), from %g s" % c for c in CONSTRAINTS) + " |")
+    print("|---|" + "---|"*len(CONSTRAINTS))
+    for n in names:
+        got = check(d, n)
+        print("| %s | %s |" % (n, " | ".join(cell(got[c]) if c in got else "not run" for c, _ in CONSTRAINTS)))
+
+
+if __name__ == "__main__":
+    main()
