@@ -1,19 +1,25 @@
 #!/usr/bin/env python3
 """Blending-function calibration against a reference at several velocities:
 
-    calibrate.py <prefix> <t0>:<t1> <refDir> <runDir>
+    calibrate.py <prefix> <t0ref> <t0>:<t1> <refDir> <runDir>
 
 <refDir>/dem-U<U>/ holds the reference's segregation tables, <runDir>/
 <name>-U<U>/ the MP-PIC runs (name 'stock', or 'bam-<theta1>-<theta2>' for
-BAM with the smoothStep ramp theta1 -> theta2).  Over t0 <= t <= t1 (or to
-the end of the reference run at that U, if it is shorter), per run and U: M (± the standard error of five block means) and the rms over the layers
-of the difference between its window-averaged jetsam profile and the
-reference's; the fit is the ramp with
-the least layer rms averaged over the velocities that have a reference
-(M is a single number of the upper part of the bed; the profile says where
-the jetsam is), among the ramps that pass A2 where <runDir>/A2-<name>/ holds
-that ramp's packedColumn run: its layer profile within the 3-sigma bound of
-a random reshuffle (segregationData.drift), as test/packedColumn asserts.  Writes <prefix>.md, <prefix>.dat and <prefix>.png."""
+BAM with the smoothStep ramp theta1 -> theta2).  Windows: the reference
+from t0ref to the end of its table, the runs over t0 <= t <= t1.  Per run
+and U: M (± the standard error of five block means) and the rms over the
+layers of the difference between its window-averaged jetsam profile and
+the reference's.  The rule, fixed before the references were run: the fit
+is the ramp with the least layer rms averaged over the velocities that
+have a reference (M is a single number of the upper part of the bed; the
+profile says where the jetsam is), among the ramps that pass the
+constraints, each the ramp's run in <runDir> with its layer profile within
+the 3-sigma bound of a random reshuffle (segregationData.drift), as the
+tests assert: A2 (A2-<name>/, packedColumn, from t = 0) and A3 (A3-<name>/,
+settlingColumn, from its packed time 0.8 s; constraints.py), each where any
+ramp has one.
+Ramps within TIE of the least go to the one nearest the tutorials' ramp
+(CURRENT).  Writes <prefix>.md, <prefix>.dat and <prefix>.png."""
 import glob
 import os
 import re
@@ -22,20 +28,24 @@ import sys
 import numpy as np
 
 import compareRuns as cr
-from blendedMPPIC import segregationData as sd
+import constraints
 from speedAccuracy import blockError
 
 
+CURRENT = (0.40, 0.575)
+TIE = 0.005
+
+
 def main():
-    prefix, window, refDir, runDir = sys.argv[1:5]
+    prefix, t0ref, window, refDir, runDir = sys.argv[1:6]
+    t0ref = float(t0ref)
     t0, t1 = map(float, window.split(":"))
-    # each velocity over t0 to t1 or to the end of its reference run
-    refs, win = {}, {}
+    refs, refWin, win = {}, {}, {}
     for d in sorted(glob.glob(os.path.join(refDir, "dem-U*"))):
         U = d.rsplit("-U", 1)[1]
-        end = cr.summarise("DEM", d, 0.0)["tEnd"]
-        win[U] = (t0, min(t1, end))
-        refs[U] = cr.summarise("DEM", d, *win[U])
+        refs[U] = cr.summarise("DEM", d, t0ref)
+        refWin[U] = (t0ref, refs[U]["tEnd"])
+        win[U] = (t0, t1)
     runs, stopped = {}, {}
     for d in sorted(glob.glob(os.path.join(runDir, "*-U*"))):
         if not os.path.isdir(d):
@@ -54,7 +64,7 @@ def main():
         R = refs[U]
         r["se"] = blockError(r["S"], *win[U])
         r["dM"] = r["M"] - R["M"]
-        r["prof"] = np.sqrt(np.mean((r["profile"] - R["profile"])**2))
+        r["prof"] = cr.profileRms(r, R)
         runs.setdefault(name, {})[U] = r
     Us = sorted(refs, key=float)
     # a run that stopped at every velocity is listed too, as stopped
@@ -63,26 +73,33 @@ def main():
     if not full:
         sys.exit("calibrate.py: no run has every velocity %s" % Us)
     score = {n: np.mean([runs[n][U]["prof"] for U in Us]) for n in full}
-    a2 = {}
+    con = {}
     for n in names:
-        d = os.path.join(runDir, "A2-" + n)
-        if os.path.isdir(d):
-            a2[n] = sd.drift(d, 0)
-    ok = [n for n in full if n != "stock" and (not a2 or (n in a2 and a2[n]["drift"] <= a2[n]["tol"]))]
-    best = min(ok, key=score.get, default=None)
+        for c, r in constraints.check(runDir, n).items():
+            con.setdefault(c, {})[n] = r
+
+    def passes(n):
+        return all(n in got and constraints.passes(got[n]) for got in con.values())
 
     def ramp(n):
         m = re.match(r"bam-([0-9.]+)-([0-9.]+)$", n)
         return (float(m.group(1)), float(m.group(2))) if m else None
 
-    out = ["Reference: %s." % ", ".join(
-               "DEM at %s m/s over %.3g-%.3g s: M %.3f, profile %s" % (U, win[U][0], win[U][1], refs[U]["M"],
-                   " ".join("%.2f" % x for x in refs[U]["profile"])) for U in Us), "",
+    ok = [n for n in full if n != "stock" and passes(n)]
+    least = min((score[n] for n in ok), default=None)
+    best = min((n for n in ok if score[n] <= least + TIE),
+               key=lambda n: sum(abs(a - b) for a, b in zip(ramp(n), CURRENT)), default=None)
+
+    out = ["Reference: %s" % ", ".join(
+               "DEM at %s m/s over %.3g-%.3g s: M %.3f, profile %s" % (U, refWin[U][0], refWin[U][1], refs[U]["M"],
+                   " ".join("%.2f" % x for x in refs[U]["profile"])) for U in Us) +
+           "; MP-PIC over %g-%g s." % (t0, t1), "",
            "| run | ramp theta1 -> theta2 | " + " | ".join(
-               "U %s: M ± se (dM) | layer rms" % U for U in Us) + " | mean layer rms | A2: profile moves (bound) |",
-           "|---|---|" + "---|---|"*len(Us) + "---|---|"]
+               "U %s: M ± se (dM) | layer rms" % U for U in Us) + " | mean layer rms | " +
+           "".join("%s: profile moves (bound) | " % c for c in con),
+           "|---|---|" + "---|---|"*len(Us) + "---|" + "---|"*len(con)]
     dat = ["# DEM %s %.5f %.5f %.3g %.3g  (U, M, standard error of five block means, window)"
-           % (U, refs[U]["M"], blockError(refs[U]["S"], *win[U]), win[U][0], win[U][1]) for U in Us]
+           % (U, refs[U]["M"], blockError(refs[U]["S"], *refWin[U]), refWin[U][0], refWin[U][1]) for U in Us]
     dat += ["# name theta1 theta2 " + " ".join("M_%s dM_%s rms_%s" % (U, U, U) for U in Us) + " mean_rms"]
     for n in names:
         rp = ramp(n)
@@ -96,22 +113,26 @@ def main():
             else:
                 cells += ["-", "-"]
         mark = " **fit**" if n == best else ""
-        A = a2.get(n)
-        out.append("| %s%s | %s | %s | %s | %s |" % (
+        checks = [constraints.cell(got[n]) if n in got else "-" for got in con.values()]
+        out.append("| %s%s | %s | %s | %s | %s" % (
             n, mark, "%s -> %s" % tuple("%.2f" % x if round(x, 2) == x else "%g" % x for x in rp) if rp else "phi = 0", " | ".join(cells),
-            "%.3f" % score[n] if n in score else "-",
-            "%.3f (%.3f): %s" % (A["drift"], A["tol"], "passes" if A["drift"] <= A["tol"] else "FAILS")
-            if A else "-"))
+            "%.3f" % score[n] if n in score else "-", "".join(c + " | " for c in checks)))
         if n in score:
             dat.append("%s %s %s " % (n, *(("%g" % x for x in rp) if rp else ("nan", "nan"))) +
                        " ".join("%.5f %.5f %.5f" % (runs[n][U]["M"], runs[n][U]["dM"], runs[n][U]["prof"])
                                 for U in Us) + " %.5f" % score[n])
     free = min((n for n in full if n != "stock"), key=score.get, default=None)
+    among = " among the ramps that pass %s" % " and ".join(con) if con else ""
     if best:
-        out += ["", "Least mean layer rms%s: **%s** (%.3f; stock %s)%s." % (
-            " among the ramps that pass A2" if a2 else "", best, score[best],
+        ties = [n for n in ok if n != best and score[n] <= least + TIE]
+        out += ["", "Least mean layer rms%s: **%s** (%.3f; stock %s)%s%s." % (
+            among, best, score[best],
             "%.3f" % score["stock"] if "stock" in score else "not run",
+            "; within %g of it, %s, so the one nearest %g -> %g" % (TIE, ", ".join(ties), *CURRENT) if ties else "",
             "; of all ramps: %s (%.3f)" % (free, score[free]) if free != best else "")]
+    else:
+        out += ["", "No ramp with every velocity passes%s: no fit; of all ramps the least mean "
+                "layer rms is %s (%.3f)." % (among, free, score[free]) if free else "No BAM run has every velocity."]
     open(prefix + ".md", "w").write("\n".join(out) + "\n")
     open(prefix + ".dat", "w").write("\n".join(dat) + "\n")
     print("\n".join(out))
@@ -122,7 +143,7 @@ def main():
     fig, ax = plt.subplots(1, 2 + len(Us), figsize=(4.2*(2 + len(Us)), 4))
     # stock, the tutorials' ramp and the fit, each once
     styles = {}
-    for n, st in (("stock", "C3--s"), ("bam-0.35-0.55", "C0-^"), (best, "C2-d")):
+    for n, st in (("stock", "C3--s"), ("bam-%.2f-%.3g" % CURRENT, "C0-^"), (best, "C2-d")):
         if n in runs:
             styles.setdefault(n, st)
     shown = [(n, st, n + (" (fit)" if n == best else "")) for n, st in styles.items()]
@@ -148,7 +169,7 @@ def main():
         for n, st, label in shown:
             if U in runs[n]:
                 a.plot(runs[n][U]["profile"], z, st, label=label)
-        a.set_title("U %s m/s, %.3g-%.3g s" % (U, win[U][0], win[U][1]))
+        a.set_title("U %s m/s: DEM %.3g-%.3g s, MP-PIC %g-%g s" % (U, *refWin[U], t0, t1), fontsize=9)
         a.set_xlabel("jetsam (ceramic) mass fraction")
         a.set_ylabel("layer (bottom 0 to top 1)")
         a.legend(fontsize=7)
