@@ -40,12 +40,12 @@ def main():
     prefix, t0ref, window, refDir, runDir = sys.argv[1:6]
     t0ref = float(t0ref)
     t0, t1 = map(float, window.split(":"))
-    refs, refWin, win = {}, {}, {}
+    refs, refWin = {}, {}
+    win = (t0, t1)
     for d in sorted(glob.glob(os.path.join(refDir, "dem-U*"))):
         U = d.rsplit("-U", 1)[1]
         refs[U] = cr.summarise("DEM", d, t0ref)
         refWin[U] = (t0ref, refs[U]["tEnd"])
-        win[U] = (t0, t1)
     runs, stopped = {}, {}
     for d in sorted(glob.glob(os.path.join(runDir, "*-U*"))):
         if not os.path.isdir(d):
@@ -54,15 +54,15 @@ def main():
         if U not in refs:
             continue
         try:
-            r = cr.summarise(name, d, *win[U])
+            r = cr.summarise(name, d, *win)
         except SystemExit:
             continue
-        if r["tEnd"] < win[U][1] - 0.05 or r["profile"] is None:
+        if r["tEnd"] < win[1] - 0.05 or r["profile"] is None:
             print("%s: got to %.3f s only, left out" % (d, r["tEnd"]))
             stopped.setdefault(name, {})[U] = r["tEnd"]
             continue
         R = refs[U]
-        r["se"] = blockError(r["S"], *win[U])
+        r["se"] = blockError(r["S"], *win)
         r["dM"] = r["M"] - R["M"]
         r["prof"] = cr.profileRms(r, R)
         runs.setdefault(name, {})[U] = r
