@@ -64,9 +64,12 @@ def main():
         prof = " ".join("%.2f" % x for x in r["profile"]) if r["profile"] is not None else "-"
         steady = "" if abs(r["drift"]) <= s.STEADY else " (not steady)"
         phi = "%.2f, %.2f" % r["phi"] if r["phi"] else "–"
-        out.append("| %s | %.2f | %.2f–%.2f | %d | %.3f ± %.3f | %+.3f%s | %.3f | %s | %s | %s |" % (
-            r["label"], r["tEnd"], r["t0"], r["t1"], r["n"], r["M"], r["Msd"],
-            r["drift"], steady, r["H"], prof, phi,
+        if r["n"]:
+            stats = "%.3f ± %.3f | %+.3f%s | %.3f" % (r["M"], r["Msd"], r["drift"], steady, r["H"])
+        else:
+            stats = "none: the run ended before the window | – | –"
+        out.append("| %s | %.2f | %.2f–%.2f | %d | %s | %s | %s | %s |" % (
+            r["label"], r["tEnd"], r["t0"], r["t1"], r["n"], stats, prof, phi,
             "conserved" if r["conserved"] else "CHANGED"))
     open(md, "w").write("\n".join(out) + "\n")
     print("\n".join(out))

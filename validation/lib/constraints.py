@@ -1,26 +1,29 @@
 #!/usr/bin/env python3
 """The calibration's constraints A2 and A3 (constraintRuns) of each variant:
 
-    constraints.py <dir> <name> ...
+    constraints.py <dir> <name> ...     the table of A2 and A3 per variant
+    constraints.py --runs               CHECK|TUTORIAL|END, one a line
 
 <dir>/A2-<name>/ (packedColumn) and <dir>/A3-<name>/ (settlingColumn): how
 far each one's layer profile moves over its window, against the 3-sigma
 bound of a random reshuffle of parcels across the layer boundaries
 (segregationData.drift), as test/packedColumn and test/settlingColumn
-assert it.  A3's window starts at 0.8 s, when its sediment is packed."""
+assert it.  CONSTRAINTS defines both: A2 is a packed binary bed below its
+U_mf, which must not segregate; A3 a packed sediment, which must keep its
+composition, from 0.8 s, when it is packed."""
 import os
 import sys
 
 from blendedMPPIC import segregationData as sd
 
-# the check, the start of its window (s)
-CONSTRAINTS = (("A2", 0.0), ("A3", 0.8))
+# the check, its tutorial, run to END s, its window from T0 s
+CONSTRAINTS = (("A2", "packedColumn", 1, 0.0), ("A3", "settlingColumn", 2, 0.8))
 
 
 def check(d, name):
     """{check: drift} for the runs of one variant that are there."""
     got = {}
-    for c, t0 in CONSTRAINTS:
+    for c, _, _, t0 in CONSTRAINTS:
         case = os.path.join(d, "%s-%s" % (c, name))
         if os.path.isdir(case):
             got[c] = sd.drift(case, t0)
@@ -36,12 +39,16 @@ def cell(r):
 
 
 def main():
+    if sys.argv[1:] == ["--runs"]:
+        for c, tutorial, end, _ in CONSTRAINTS:
+            print("%s|%s|%g" % (c, tutorial, end))
+        return
     d, names = sys.argv[1], sys.argv[2:]
-    print("| variant | " + " | ".join("%s: profile moves (bound), from %g s" % c for c in CONSTRAINTS) + " |")
+    print("| variant | " + " | ".join("%s: profile moves (bound), from %g s" % (c, t0) for c, _, _, t0 in CONSTRAINTS) + " |")
     print("|---|" + "---|"*len(CONSTRAINTS))
     for n in names:
         got = check(d, n)
-        print("| %s | %s |" % (n, " | ".join(cell(got[c]) if c in got else "not run" for c, _ in CONSTRAINTS)))
+        print("| %s | %s |" % (n, " | ".join(cell(got[c]) if c in got else "not run" for c, *_ in CONSTRAINTS)))
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ import glob
 import os
 import re
 import sys
+import textwrap
 
 import numpy as np
 
@@ -102,7 +103,7 @@ def main():
     ax.axhline(1, color="grey", lw=0.5)
     ax.set_xlabel("U (m/s)")
     ax.set_ylabel("mixing index M")
-    ax.set_title(title, fontsize=9)
+    ax.set_title("\n".join(textwrap.wrap(title, 90)), fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
