@@ -170,7 +170,7 @@ def main():
             if U in runs[n]:
                 a.plot(runs[n][U]["profile"], z, st, label=label)
         a.set_title("U %s m/s: DEM %.3g-%.3g s, MP-PIC %g-%g s" % (U, *refWin[U], t0, t1), fontsize=9)
-        a.set_xlabel("jetsam (ceramic) mass fraction")
+        a.set_xlabel("jetsam fraction")
         a.set_ylabel("layer (bottom 0 to top 1)")
         a.legend(fontsize=7)
     a = ax[-1]
