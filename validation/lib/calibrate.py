@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Blending-function calibration against a reference at several velocities:
 
-    calibrate.py <prefix> <t0ref> <t0>:<t1> <refDir> <runDir>
+    calibrate.py <prefix> <t0ref> <t0>:<t1> <refDir> <runDir> <conDir> <theta1> <theta2>
 
 <refDir>/dem-U<U>/ holds the reference's segregation tables, <runDir>/
 <name>-U<U>/ the MP-PIC runs (name 'stock', or 'bam-<theta1>-<theta2>' for
@@ -13,13 +13,10 @@ the reference's.  The rule, fixed before the references were run: the fit
 is the ramp with the least layer rms averaged over the velocities that
 have a reference (M is a single number of the upper part of the bed; the
 profile says where the jetsam is), among the ramps that pass the
-constraints, each the ramp's run in <runDir> with its layer profile within
-the 3-sigma bound of a random reshuffle (segregationData.drift), as the
-tests assert: A2 (A2-<name>/, packedColumn, from t = 0) and A3 (A3-<name>/,
-settlingColumn, from its packed time 0.8 s; constraints.py), each where any
-ramp has one.
+constraints A2 and A3 (constraints.py: <conDir>/A2-<name>/, A3-<name>/,
+each where any ramp has one; constraints.pick).
 Ramps within TIE of the least go to the one nearest the tutorials' ramp
-(CURRENT).  Writes <prefix>.md, <prefix>.dat and <prefix>.png."""
+theta1 -> theta2.  Writes <prefix>.md, <prefix>.dat and <prefix>.png."""
 import glob
 import os
 import re
@@ -32,12 +29,14 @@ import constraints
 from speedAccuracy import blockError
 
 
-CURRENT = (0.40, 0.575)
 TIE = 0.005
 
 
 def main():
-    prefix, t0ref, window, refDir, runDir = sys.argv[1:6]
+    if len(sys.argv) != 9:
+        sys.exit(__doc__)
+    prefix, t0ref, window, refDir, runDir, conDir = sys.argv[1:7]
+    current = tuple(map(float, sys.argv[7:9]))
     t0ref = float(t0ref)
     t0, t1 = map(float, window.split(":"))
     refs, refWin = {}, {}
@@ -75,7 +74,7 @@ def main():
     score = {n: np.mean([runs[n][U]["prof"] for U in Us]) for n in full}
     con = {}
     for n in names:
-        for c, r in constraints.check(runDir, n).items():
+        for c, r in constraints.check(conDir, n).items():
             con.setdefault(c, {})[n] = r
 
     def passes(n):
@@ -86,9 +85,8 @@ def main():
         return (float(m.group(1)), float(m.group(2))) if m else None
 
     ok = [n for n in full if n != "stock" and passes(n)]
-    least = min((score[n] for n in ok), default=None)
-    best = min((n for n in ok if score[n] <= least + TIE),
-               key=lambda n: sum(abs(a - b) for a, b in zip(ramp(n), CURRENT)), default=None)
+    best = constraints.pick(score, ok, TIE, lambda n: sum(abs(a - b) for a, b in zip(ramp(n), current)))
+    least = min(score[n] for n in ok) if best else None
 
     out = ["Reference: %s" % ", ".join(
                "DEM at %s m/s over %.3g-%.3g s: M %.3f, profile %s" % (U, refWin[U][0], refWin[U][1], refs[U]["M"],
@@ -128,7 +126,7 @@ def main():
         out += ["", "Least mean layer rms%s: **%s** (%.3f; stock %s)%s%s." % (
             among, best, score[best],
             "%.3f" % score["stock"] if "stock" in score else "not run",
-            "; within %g of it, %s, so the one nearest %g -> %g" % (TIE, ", ".join(ties), *CURRENT) if ties else "",
+            "; within %g of it, %s, so the one nearest %g -> %g" % (TIE, ", ".join(ties), *current) if ties else "",
             "; of all ramps: %s (%.3f)" % (free, score[free]) if free != best else "")]
     else:
         out += ["", "No ramp with every velocity passes%s: no fit; of all ramps the least mean "
@@ -143,7 +141,8 @@ def main():
     fig, ax = plt.subplots(1, 2 + len(Us), figsize=(4.2*(2 + len(Us)), 4))
     # stock, the tutorials' ramp and the fit, each once
     styles = {}
-    for n, st in (("stock", "C3--s"), ("bam-%.2f-%.3g" % CURRENT, "C0-^"), (best, "C2-d")):
+    tutorial = next((n for n in runs if ramp(n) == current), None)
+    for n, st in (("stock", "C3--s"), (tutorial, "C0-^"), (best, "C2-d")):
         if n in runs:
             styles.setdefault(n, st)
     shown = [(n, st, n + (" (fit)" if n == best else "")) for n, st in styles.items()]

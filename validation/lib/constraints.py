@@ -34,6 +34,18 @@ def passes(r):
     return r["drift"] <= r["tol"]
 
 
+def pick(score, ok, tie=0.0, distance=lambda n: 0):
+    """The rule of every choice of a setting against a reference: of the
+    variants in ok (those that pass), the one with the least score; those
+    within tie of it go to the least distance (from the tutorials'
+    setting).  None if none passes."""
+    ok = [n for n in ok if n in score]
+    if not ok:
+        return None
+    least = min(score[n] for n in ok)
+    return min((n for n in ok if score[n] <= least + tie), key=distance)
+
+
 def cell(r):
     return "%.3f (%.3f): %s" % (r["drift"], r["tol"], "passes" if passes(r) else "FAILS")
 

@@ -22,11 +22,10 @@ from blendedMPPIC import segregationData as s
 from compareRuns import profileRms, summarise
 
 
-def main():
-    t0 = float(sys.argv[1])
-    w0, w1 = map(float, sys.argv[2].split(":"))
-    title = sys.argv[3]
-    models = [a.split("=", 1) for a in sys.argv[4:]]
+def summaries(t0, w0, w1, models):
+    """The U of the DEM tables here, and {(name, U): summary} of the DEM
+    ('dem', t0 to the end of its table) and of each MP-PIC run
+    (run/<name>-U<U>, w0 to w1) that is there."""
     Us = sorted(float(re.sub(r".*-U", "", d)) for d in glob.glob("data/dem-U*"))
     if not Us:
         raise SystemExit("demTrend.py: no data/dem-U* here")
@@ -37,6 +36,22 @@ def main():
             case = "run/%s-U%g" % (name, U)
             if os.path.isdir(case):
                 table[(name, U)] = summarise(label, case, w0, w1)
+    return Us, table
+
+
+def layerRms(Us, table, name):
+    """The layer-profile rms against the DEM's of one model at each U
+    (None where it has no run)."""
+    return [None if (name, U) not in table else profileRms(table[(name, U)], table[("dem", U)])
+            for U in Us]
+
+
+def main():
+    t0 = float(sys.argv[1])
+    w0, w1 = map(float, sys.argv[2].split(":"))
+    title = sys.argv[3]
+    models = [a.split("=", 1) for a in sys.argv[4:]]
+    Us, table = summaries(t0, w0, w1, models)
     names = [("dem", "DEM (DPMFoam)")] + models
 
     out = ["| model | " + " | ".join("U %g m/s" % U for U in Us) +
@@ -71,10 +86,7 @@ def main():
     out.append("| model | " + " | ".join("U %g m/s" % U for U in Us) + " | mean |")
     out.append("|---|" + "---|"*len(Us) + "---|")
     for name, label in models:
-        rms = []
-        for U in Us:
-            r = table.get((name, U))
-            rms.append(None if r is None else profileRms(r, table[("dem", U)]))
+        rms = layerRms(Us, table, name)
         got = [x for x in rms if x is not None]
         out.append("| %s | %s | %s |" % (
             label, " | ".join("–" if x is None else "%.3f" % x for x in rms),
