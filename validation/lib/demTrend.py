@@ -26,14 +26,16 @@ def summaries(t0, w0, w1, models):
     """The U of the DEM tables here, and {(name, U): summary} of the DEM
     ('dem', t0 to the end of its table) and of each MP-PIC run
     (run/<name>-U<U>, w0 to w1) that is there."""
-    Us = sorted(float(re.sub(r".*-U", "", d)) for d in glob.glob("data/dem-U*"))
+    # U as the folders spell it (2.0, not 2)
+    spelt = {float(u): u for u in (re.sub(r".*-U", "", d) for d in glob.glob("data/dem-U*"))}
+    Us = sorted(spelt)
     if not Us:
         raise SystemExit("demTrend.py: no data/dem-U* here")
     table = {}
     for U in Us:
-        table[("dem", U)] = summarise("DEM", "data/dem-U%g" % U, t0)
+        table[("dem", U)] = summarise("DEM", "data/dem-U%s" % spelt[U], t0)
         for name, label in models:
-            case = "run/%s-U%g" % (name, U)
+            case = "run/%s-U%s" % (name, spelt[U])
             if os.path.isdir(case):
                 table[(name, U)] = summarise(label, case, w0, w1)
     return Us, table
