@@ -2,6 +2,10 @@
 """Blending-function calibration against a reference at several velocities:
 
     calibrate.py <prefix> <t0ref> <t0>:<t1> <refDir> <runDir> <conDir> <theta1> <theta2>
+    calibrate.py --tutorial "<theta1> <theta2>" <name> ...
+
+The second prints the one of the names whose ramp is theta1 -> theta2
+(compared as numbers), if any.
 
 <refDir>/dem-U<U>/ holds the reference's segregation tables, <runDir>/
 <name>-U<U>/ the MP-PIC runs (name 'stock', or 'bam-<theta1>-<theta2>' for
@@ -13,8 +17,8 @@ the reference's.  The rule, fixed before the references were run: the fit
 is the ramp with the least layer rms averaged over the velocities that
 have a reference (M is a single number of the upper part of the bed; the
 profile says where the jetsam is), among the ramps that pass the
-constraints A2 and A3 (constraints.py: <conDir>/A2-<name>/, A3-<name>/,
-each where any ramp has one; constraints.pick).
+constraints A2 and A3 (constraints.py: <conDir>/A2-<name>/, A3-<name>/;
+a ramp without one of them does not pass; constraints.pick).
 Ramps within TIE of the least go to the one nearest the tutorials' ramp
 theta1 -> theta2.  Writes <prefix>.md, <prefix>.dat and <prefix>.png."""
 import glob
@@ -32,7 +36,22 @@ from speedAccuracy import blockError
 TIE = 0.005
 
 
+def ramp(n):
+    """theta1, theta2 of the variant named bam-<theta1>-<theta2>, else None."""
+    m = re.match(r"bam-([0-9.]+)-([0-9.]+)$", n)
+    return (float(m.group(1)), float(m.group(2))) if m else None
+
+
+def rampOf(names, current):
+    return next((n for n in names if ramp(n) == current), None)
+
+
 def main():
+    if sys.argv[1:2] == ["--tutorial"] and len(sys.argv) > 2:
+        n = rampOf(sys.argv[3:], tuple(map(float, sys.argv[2].split())))
+        if n:
+            print(n)
+        return
     if len(sys.argv) != 9:
         sys.exit(__doc__)
     prefix, t0ref, window, refDir, runDir, conDir = sys.argv[1:7]
@@ -72,19 +91,12 @@ def main():
     if not full:
         sys.exit("calibrate.py: no run has every velocity %s" % Us)
     score = {n: np.mean([runs[n][U]["prof"] for U in Us]) for n in full}
+    checked = {n: constraints.check(conDir, n) for n in names}
     con = {}
     for n in names:
-        for c, r in constraints.check(conDir, n).items():
+        for c, r in checked[n].items():
             con.setdefault(c, {})[n] = r
-
-    def passes(n):
-        return all(n in got and constraints.passes(got[n]) for got in con.values())
-
-    def ramp(n):
-        m = re.match(r"bam-([0-9.]+)-([0-9.]+)$", n)
-        return (float(m.group(1)), float(m.group(2))) if m else None
-
-    ok = [n for n in full if n != "stock" and passes(n)]
+    ok = [n for n in full if n != "stock" and constraints.passesAll(checked[n])]
     best = constraints.pick(score, ok, TIE, lambda n: sum(abs(a - b) for a, b in zip(ramp(n), current)))
     least = min(score[n] for n in ok) if best else None
 
@@ -141,7 +153,7 @@ def main():
     fig, ax = plt.subplots(1, 2 + len(Us), figsize=(4.2*(2 + len(Us)), 4))
     # stock, the tutorials' ramp and the fit, each once
     styles = {}
-    tutorial = next((n for n in runs if ramp(n) == current), None)
+    tutorial = rampOf(runs, current)
     for n, st in (("stock", "C3--s"), (tutorial, "C0-^"), (best, "C2-d")):
         if n in runs:
             styles.setdefault(n, st)

@@ -34,6 +34,12 @@ def passes(r):
     return r["drift"] <= r["tol"]
 
 
+def passesAll(got):
+    """Whether one variant's runs ({check: result}, check()) pass every
+    check of CONSTRAINTS: a check not run is not passed."""
+    return all(c in got and passes(got[c]) for c, *_ in CONSTRAINTS)
+
+
 def pick(score, ok, tie=0.0, distance=lambda n: 0):
     """The rule of every choice of a setting against a reference: of the
     variants in ok (those that pass), the one with the least score; those

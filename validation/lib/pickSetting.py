@@ -37,7 +37,7 @@ def main():
         if all(x is not None for x in rms):
             score[v] = np.mean(rms)
         con[v] = constraints.check(conDir, v)
-        if all(c in con[v] and constraints.passes(con[v][c]) for c in checks):
+        if constraints.passesAll(con[v]):
             ok.append(v)
         print("| %s | run/%s-U* | %s | %s | %s |" % (
             v, run, " | ".join("–" if x is None else "%.3f" % x for x in rms),
