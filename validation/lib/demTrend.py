@@ -23,19 +23,18 @@ from compareRuns import profileRms, summarise
 
 
 def summaries(t0, w0, w1, models):
-    """The U of the DEM tables here, and {(name, U): summary} of the DEM
+    """The U of the DEM tables here, as their folders spell them (2.0, not
+    2), in order, and {(name, U): summary} of the DEM
     ('dem', t0 to the end of its table) and of each MP-PIC run
     (run/<name>-U<U>, w0 to w1) that is there."""
-    # U as the folders spell it (2.0, not 2)
-    spelt = {float(u): u for u in (re.sub(r".*-U", "", d) for d in glob.glob("data/dem-U*"))}
-    Us = sorted(spelt)
+    Us = sorted((re.sub(r".*-U", "", d) for d in glob.glob("data/dem-U*")), key=float)
     if not Us:
         raise SystemExit("demTrend.py: no data/dem-U* here")
     table = {}
     for U in Us:
-        table[("dem", U)] = summarise("DEM", "data/dem-U%s" % spelt[U], t0)
+        table[("dem", U)] = summarise("DEM", "data/dem-U%s" % U, t0)
         for name, label in models:
-            case = "run/%s-U%s" % (name, spelt[U])
+            case = "run/%s-U%s" % (name, U)
             if os.path.isdir(case):
                 table[(name, U)] = summarise(label, case, w0, w1)
     return Us, table
@@ -56,7 +55,7 @@ def main():
     Us, table = summaries(t0, w0, w1, models)
     names = [("dem", "DEM (DPMFoam)")] + models
 
-    out = ["| model | " + " | ".join("U %g m/s" % U for U in Us) +
+    out = ["| model | " + " | ".join("U %s m/s" % U for U in Us) +
            " | least M at | re-mixes above it |",
            "|---|" + "---|"*len(Us) + "---|---|"]
     for name, label in names:
@@ -72,7 +71,7 @@ def main():
         least = remix = "–"
         if len(Ms) >= 2:
             i = int(np.argmin([m for _, m, _ in Ms]))
-            least = "%g m/s" % Ms[i][0]
+            least = "%s m/s" % Ms[i][0]
             if i == len(Ms) - 1:
                 remix = "no (least M at the highest U)"
             else:
@@ -85,7 +84,7 @@ def main():
     out.append("Layer profile against the DEM's (rms over the layers of the "
                "jetsam-fraction difference, each averaged over its window):")
     out.append("")
-    out.append("| model | " + " | ".join("U %g m/s" % U for U in Us) + " | mean |")
+    out.append("| model | " + " | ".join("U %s m/s" % U for U in Us) + " | mean |")
     out.append("|---|" + "---|"*len(Us) + "---|")
     for name, label in models:
         rms = layerRms(Us, table, name)
@@ -105,7 +104,7 @@ def main():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4))
     for i, (name, label) in enumerate(names):
-        pts = [(U, table[(name, U)]["M"], table[(name, U)]["Msd"]) for U in Us
+        pts = [(float(U), table[(name, U)]["M"], table[(name, U)]["Msd"]) for U in Us
                if (name, U) in table and table[(name, U)]["n"] > 0]
         if not pts:
             continue

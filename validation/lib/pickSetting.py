@@ -29,7 +29,7 @@ def main():
     Us, table = summaries(t0, w0, w1, [(run, run) for _, run in variants])
     score, con, ok = {}, {}, []
     checks = [c for c, *_ in constraints.CONSTRAINTS]
-    print("| setting | runs | " + " | ".join("rms at U %g m/s" % U for U in Us) + " | mean | " +
+    print("| setting | runs | " + " | ".join("rms at U %s m/s" % U for U in Us) + " | mean | " +
           " | ".join("%s: profile moves (bound)" % c for c in checks) + " |")
     print("|---|---|" + "---|"*len(Us) + "---|" + "---|"*len(checks))
     for v, run in variants:
