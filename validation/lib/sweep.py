@@ -51,6 +51,10 @@ def marks(args):
     return umf, refs
 
 
+NAMES = {"bam": "BAM", "stock": "stock packing, same formulation",
+         "mppic": "Debian's MPPICFoam"}
+
+
 def plotMvsU(rows, t0, title, umf, refs):
     import matplotlib
     matplotlib.use("Agg")
@@ -62,10 +66,14 @@ def plotMvsU(rows, t0, title, umf, refs):
         R = [r for r in rows if r["model"] == m]
         ax.errorbar([r["U"] for r in R], [r["M"] for r in R],
                     yerr=[r["sd"] for r in R], marker="o", capsize=3,
-                    color=colour[m], label=m)
-    for k, (label, u, M, err) in enumerate(refs):
+                    color=colour[m], label=NAMES.get(m, m))
+    # one marker and one legend entry a reference (its points at several U)
+    kind = {}
+    for label, u, M, err in refs:
+        new = label not in kind
+        k = kind.setdefault(label, len(kind))
         ax.errorbar([u], [M], yerr=[err], marker="sDv^"[k % 4], color="k", ls="none",
-                    capsize=3, label=label)
+                    capsize=3, label=label if new else None)
     for label, u in umf:
         ax.axvline(u, color="grey", ls=":", lw=1)
         ax.text(u, 0.02, " U_mf %s" % label, rotation=90, fontsize=7,
@@ -158,7 +166,7 @@ def main():
         for r in rows:
             if r["U"] == U:
                 ax.plot(r["S"][:, 0], r["S"][:, 2], color=colour[r["model"]],
-                        label=r["model"])
+                        label=NAMES.get(r["model"], r["model"]))
         ax.axvline(t0, color="grey", ls=":", lw=1)
         ax.set_title("U = %g m/s" % U, fontsize=9)
         ax.set_xlabel("t (s)")
@@ -178,7 +186,7 @@ def main():
                 k = len(r["prof"])
                 z = (np.arange(k) + 0.5)/k
                 ax.plot(r["prof"], z, marker="o", color=colour[r["model"]],
-                        label=r["model"])
+                        label=NAMES.get(r["model"], r["model"]))
         ax.axvline(0.5, color="grey", ls=":", lw=1)
         ax.set_xlim(0, 1)
         ax.set_title("U = %g m/s" % U, fontsize=9)
