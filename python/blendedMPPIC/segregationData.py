@@ -30,6 +30,28 @@ def segregation(case, cloud="kinematicCloud"):
     return read_table(case, "segregation.dat", cloud)
 
 
+def demWindow(demDir, U=None):
+    """The start (s) of the CFD-DEM window of the runs at U, from
+    <demDir>/window: its first number is the start for every U; a line
+    "<U> <start>" gives the start at that U (a run of its own length).
+    '#' starts a comment.  U None: the start for every U."""
+    path = os.path.join(demDir, "window")
+    default, own = None, {}
+    with open(path) as f:
+        for line in f:
+            w = line.split("#", 1)[0].split()
+            if len(w) == 1 and default is None:
+                default = float(w[0])
+            elif len(w) == 2:
+                own[float(w[0])] = float(w[1])
+            elif w:
+                raise SystemExit("%s: line '%s': allowed '<start>' (once) or '<U> <start>'"
+                                 % (path, line.strip()))
+    if default is None:
+        raise SystemExit("%s: no start for every U" % path)
+    return default if U is None else own.get(float(U), default)
+
+
 def blockMean(case, t0, t1=None, nBlocks=5, cloud="kinematicCloud"):
     """M over [t0, t1] (t1 default: the last row) and the standard error of
     that mean from nBlocks block means (M is correlated row to row, so the

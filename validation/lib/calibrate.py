@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Blending-function calibration against a reference at several velocities:
 
-    calibrate.py <prefix> <t0ref> <t0>:<t1> <refDir> <runDir> <conDir> <theta1> <theta2>
+    calibrate.py <prefix> <t0>:<t1> <refDir> <runDir> <conDir> <theta1> <theta2>
     calibrate.py --tutorial "<theta1> <theta2>" <name> ...
 
 The second prints the one of the names whose ramp is theta1 -> theta2
@@ -10,7 +10,8 @@ The second prints the one of the names whose ramp is theta1 -> theta2
 <refDir>/dem-U<U>/ holds the reference's segregation tables, <runDir>/
 <name>-U<U>/ the MP-PIC runs (name 'stock', or 'bam-<theta1>-<theta2>' for
 BAM with the smoothStep ramp theta1 -> theta2).  Windows: the reference
-from t0ref to the end of its table, the runs over t0 <= t <= t1.  Per run
+from its start at U (<refDir>/../window, segregationData.demWindow) to
+the end of its table, the runs over t0 <= t <= t1.  Per run
 and U: M (± the standard error of five block means) and the rms over the
 layers of the difference between its window-averaged jetsam profile and
 the reference's.  The rule, fixed before the references were run: the fit
@@ -28,6 +29,7 @@ import sys
 
 import numpy as np
 
+from blendedMPPIC import segregationData as s
 import compareRuns as cr
 import constraints
 from speedAccuracy import blockError
@@ -52,16 +54,16 @@ def main():
         if n:
             print(n)
         return
-    if len(sys.argv) != 9:
+    if len(sys.argv) != 8:
         sys.exit(__doc__)
-    prefix, t0ref, window, refDir, runDir, conDir = sys.argv[1:7]
-    current = tuple(map(float, sys.argv[7:9]))
-    t0ref = float(t0ref)
+    prefix, window, refDir, runDir, conDir = sys.argv[1:6]
+    current = tuple(map(float, sys.argv[6:8]))
     t0, t1 = map(float, window.split(":"))
     refs, refWin = {}, {}
     win = (t0, t1)
     for d in sorted(glob.glob(os.path.join(refDir, "dem-U*"))):
         U = d.rsplit("-U", 1)[1]
+        t0ref = s.demWindow(os.path.dirname(os.path.abspath(refDir)), U)
         refs[U] = cr.summarise("DEM", d, t0ref)
         refWin[U] = (t0ref, refs[U]["tEnd"])
     runs, stopped = {}, {}

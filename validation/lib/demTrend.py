@@ -3,10 +3,11 @@
 table (data/dem-U<U>), the DEM and each MP-PIC model (run/<name>-U<U>) over
 their windows, as demCompare compares them one U at a time:
 
-    demTrend.py <t0> <t0mp>:<t1mp> <title> <name>=<label> ...
+    demTrend.py <t0mp>:<t1mp> <title> <name>=<label> ...
 
-Run from a DEM folder.  DEM window: t0 to the end of its table; MP-PIC
-window: t0mp to t1mp.  Writes trend.md (M ± sd and dM/dt at each U, the U
+Run from a DEM folder.  DEM window: from its start at that U (./window,
+segregationData.demWindow) to the end of its table; MP-PIC window: t0mp
+to t1mp.  Writes trend.md (M ± sd and dM/dt at each U, the U
 where each model separates most, i.e. has the least M, and whether M rises
 again above it; and the rms of each model's layer profile against the
 DEM's, at each U and on average) and M_vs_U.png (DEM as black points)."""
@@ -22,17 +23,17 @@ from blendedMPPIC import segregationData as s
 from compareRuns import profileRms, summarise
 
 
-def summaries(t0, w0, w1, models):
+def summaries(w0, w1, models):
     """The U of the DEM tables here, as their folders spell them (2.0, not
     2), in order, and {(name, U): summary} of the DEM
-    ('dem', t0 to the end of its table) and of each MP-PIC run
+    ('dem', its window at U to the end of its table) and of each MP-PIC run
     (run/<name>-U<U>, w0 to w1) that is there."""
     Us = sorted((re.sub(r".*-U", "", d) for d in glob.glob("data/dem-U*")), key=float)
     if not Us:
         raise SystemExit("demTrend.py: no data/dem-U* here")
     table = {}
     for U in Us:
-        table[("dem", U)] = summarise("DEM", "data/dem-U%s" % U, t0)
+        table[("dem", U)] = summarise("DEM", "data/dem-U%s" % U, s.demWindow(".", U))
         for name, label in models:
             case = "run/%s-U%s" % (name, U)
             if os.path.isdir(case):
@@ -48,11 +49,10 @@ def layerRms(Us, table, name):
 
 
 def main():
-    t0 = float(sys.argv[1])
-    w0, w1 = map(float, sys.argv[2].split(":"))
-    title = sys.argv[3]
-    models = [a.split("=", 1) for a in sys.argv[4:]]
-    Us, table = summaries(t0, w0, w1, models)
+    w0, w1 = map(float, sys.argv[1].split(":"))
+    title = sys.argv[2]
+    models = [a.split("=", 1) for a in sys.argv[3:]]
+    Us, table = summaries(w0, w1, models)
     names = [("dem", "DEM (DPMFoam)")] + models
 
     out = ["| model | " + " | ".join("U %s m/s" % U for U in Us) +
@@ -93,9 +93,10 @@ def main():
             label, " | ".join("–" if x is None else "%.3f" % x for x in rms),
             "%.3f (%d of %d U)" % (np.mean(got), len(got), len(Us)) if got else "–"))
     out.append("")
-    out.append("M ± sd over each run's window (DEM: t ≥ %g s to its end; "
+    starts = ", ".join("%g s at %s m/s" % (s.demWindow(".", U), U) for U in Us)
+    out.append("M ± sd over each run's window (DEM: from %s to its end; "
                "MP-PIC: %g–%g s); * marks a window with |dM/dt| > %g per second."
-               % (t0, w0, w1, s.STEADY))
+               % (starts, w0, w1, s.STEADY))
     open("trend.md", "w").write("\n".join(out) + "\n")
     print("\n".join(out))
 

@@ -2,14 +2,15 @@
 """One BAM setting against another by the rule of the calibration, on a
 scene's CFD-DEM comparison (run from its DEM folder, as demTrend.py):
 
-    pickSetting.py <t0> <t0mp>:<t1mp> <conDir> <variant>=<run name> ...
+    pickSetting.py <t0mp>:<t1mp> <conDir> <variant>=<run name> ...
 
 Each variant is a setting: the MP-PIC runs run/<run name>-U<U> of the DEM
 comparison, and the constraints' runs <conDir>/A2-<variant>, A3-<variant>
 (constraintRuns).  The rule: of the variants that pass A2 and A3, the one
 with the least mean over the DEM velocities of the layer-profile rms
 against the DEM; a tie goes to the first variant (the tutorials').
-Windows: the DEM from t0 to the end of its table, MP-PIC t0mp to t1mp.
+Windows: the DEM from its start at U (./window) to the end of its table,
+MP-PIC t0mp to t1mp.
 Writes the table and the decision, markdown, to stdout."""
 import sys
 
@@ -20,13 +21,12 @@ from demTrend import layerRms, summaries
 
 
 def main():
-    if len(sys.argv) < 5:
+    if len(sys.argv) < 4:
         sys.exit(__doc__)
-    t0 = float(sys.argv[1])
-    w0, w1 = map(float, sys.argv[2].split(":"))
-    conDir = sys.argv[3]
-    variants = [a.split("=", 1) for a in sys.argv[4:]]
-    Us, table = summaries(t0, w0, w1, [(run, run) for _, run in variants])
+    w0, w1 = map(float, sys.argv[1].split(":"))
+    conDir = sys.argv[2]
+    variants = [a.split("=", 1) for a in sys.argv[3:]]
+    Us, table = summaries(w0, w1, [(run, run) for _, run in variants])
     score, con, ok = {}, {}, []
     checks = [c for c, *_ in constraints.CONSTRAINTS]
     print("| setting | runs | " + " | ".join("rms at U %s m/s" % U for U in Us) + " | mean | " +
