@@ -6,7 +6,7 @@ N_nominal parcels model round s_per_step maxRSS_kB.
 
 Writes results.md and cost.png next to results.dat: per parcel count and
 model the best round's time per step and per parcel-step, the ratio to
-stock implicit (best time over best time; the rounds are interleaved, so
+the stock model on the same formulation (REF; best time over best time; the rounds are interleaved, so
 noise hits all models alike), and the peak memory."""
 import collections
 import os
@@ -18,11 +18,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 LABEL = {
-    "implicit": "stock implicit",
-    "explicit": "stock explicit",
-    "split": "BAM split (inner implicit)",
-    "bamImplicit": "BAM implicit (inner implicit)",
+    "boundedImplicit": "stock boundedImplicit, model A",
+    "split": "BAM split (inner boundedImplicit), model A",
+    "bamImplicit": "BAM implicit (inner boundedImplicit), model A",
+    "v1912": "v1912 implicit, model B (Debian's MPPICFoam)",
 }
+REF = "boundedImplicit"     # the ratios: against the stock model on the same formulation
 TARGET = {"split": 1.10, "bamImplicit": 1.25}
 
 
@@ -44,19 +45,19 @@ def main():
     lines = [
         "# Cost of the packing models (3-D bubbling binary bed, serial)",
         "",
-        "Produced by `validation/benchmark/Allvalidate` (`%s`): 1.5/2.5 mm glass"
+        "Produced by `validation/performance/benchmark/Allvalidate` (`%s`): 1.5/2.5 mm glass"
         " 50/50, 300 x 300 x 480 mm column, 10 x 10 x 16 cells, bed 160 mm, air 2.0 m/s,"
         " spun up with stock implicit for %s s, then each model restarted from"
         " that state for %s + %s steps (dt 2e-4 s), time per step the mean of"
         " the last %s (ExecutionTime); models interleaved, the best time of"
-        " each counts (all rounds in results.dat); ratio: best time over stock implicit's best time."
-        % (path, spin, skip, steps, steps),
+        " each counts (all rounds in results.dat); ratio: best time over the best time of %s."
+        % (path, spin, skip, steps, steps, LABEL[REF]),
         "",
-        "| parcels | model | s/step | us/parcel-step | ratio to stock implicit | target | peak memory (MiB) |",
+        "| parcels | model | s/step | us/parcel-step | ratio to %s | target | peak memory (MiB) |" % LABEL[REF],
         "|---|---|---|---|---|---|---|",
     ]
     for N in Ns:
-        ref = t[(N, "implicit")]
+        ref = t[(N, REF)]
         for m in models:
             if (N, m) not in t:
                 continue
@@ -82,12 +83,12 @@ def main():
     for m in models:
         x = [parcels[N] for N in Ns if (N, m) in t]
         y = [min(t[(N, m)].values()) for N in Ns if (N, m) in t]
-        r = [min(t[(N, m)].values())/min(t[(N, "implicit")].values()) for N in Ns if (N, m) in t]
+        r = [min(t[(N, m)].values())/min(t[(N, REF)].values()) for N in Ns if (N, m) in t]
         ax[0].loglog(x, y, "o-", label=LABEL[m])
         ax[1].semilogx(x, r, "o-", label=LABEL[m])
     x = np.array([parcels[N] for N in Ns], float)
     # through the largest bed: the smallest carries the fixed cost of the gas
-    y1 = min(t[(Ns[-1], "implicit")].values())
+    y1 = min(t[(Ns[-1], REF)].values())
     ax[0].loglog(x, y1*x/x[-1], "k:", label="linear in parcels")
     ax[0].set_xlabel("parcels")
     ax[0].set_ylabel("wall time per step [s]")
@@ -95,7 +96,7 @@ def main():
     ax[1].axhline(1.10, color="C2", ls="--", lw=0.8)
     ax[1].axhline(1.25, color="C3", ls="--", lw=0.8)
     ax[1].set_xlabel("parcels")
-    ax[1].set_ylabel("ratio to stock implicit")
+    ax[1].set_ylabel("ratio to %s" % LABEL[REF])
     ax[1].set_title("targets at 1e5: split 1.10, implicit 1.25", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "cost.png"), dpi=110)

@@ -3,8 +3,8 @@
 index and layer profile over a steady window, from the runs of
 validation/lib/sweepRun (run/<model>_U<U>/).
 
-    sweep.py <runDir> <t0> <title> [label=U_mf ...] [ref:<label>=<U>:<M>[:<err>] ...]
-    sweep.py -table <results.dat> <title> [label=U_mf ...] [ref:...]
+    sweep.py <runDir> <t0> <title> [label=U_mf ...] [ref:<label>=<U>:<M>[:<err>] ...] [dem:<DEM dir>]
+    sweep.py -table <results.dat> <title> [label=U_mf ...] [ref:...] [dem:...]
 
 
 Writes results.dat (U, model, mean M, its standard deviation over the
@@ -12,9 +12,12 @@ window, rows, end time, the trend dM/dt over the window, mean of each
 layer), results.md (the same as a
 table) and the plots M_vs_U.png, M_vs_t.png, layers.png here (the current
 folder).  U_mf values are drawn as labelled vertical lines, reference
-values of M (e.g. a CFD-DEM run, with its own window) as black points.
--table: only M_vs_U.png, drawn again from a committed results.dat (its
-runs need not be there).
+values of M (e.g. a CFD-DEM run, with its own window) as black points;
+the layer profiles of a DEM folder's tables (<DEM dir>/data/dem-U<U>, each
+over its window, segregationData.demWindow) as black lines on layers.png
+at the U that have them.
+-table: only M_vs_U.png and layers.png, drawn again from a committed
+results.dat (its runs need not be there).
 Only the runs of the models bam, stock and mppic count (run/ may hold others).  Runs still
 changing over the window show as a large standard deviation and in dM/dt:
 see M_vs_t.png before reading M_vs_U.png as steady.  Blow-ups of a run
@@ -39,9 +42,10 @@ def runs(run_dir):
 
 
 def marks(args):
-    """The U_mf lines (label=U) and the reference points (ref:label=U:M[:err])."""
+    """The U_mf lines (label=U) and the reference points (ref:label=U:M[:err]);
+    dem:<dir> entries are demProfiles'."""
     umf = [(x.split("=")[0], float(x.split("=")[-1])) for x in args
-           if not x.startswith("ref:")]
+           if not x.startswith(("ref:", "dem:"))]
     refs = []
     for x in args:
         if x.startswith("ref:"):
@@ -49,6 +53,19 @@ def marks(args):
             v = [float(y) for y in v.split(":")]
             refs.append((label, v[0], v[1], v[2] if len(v) > 2 else 0.0))
     return umf, refs
+
+
+def demProfiles(args):
+    """{U: profile} of the DEM folders named dem:<dir>, each over its window."""
+    out = {}
+    for x in args:
+        if x.startswith("dem:"):
+            dem = x[4:]
+            for d in glob.glob(os.path.join(dem, "data", "dem-U*")):
+                U = float(re.sub(r".*-U", "", d))
+                L = s.layers(d)
+                out[U] = L[L[:, 0] >= s.demWindow(dem, U) - 1e-9, 2:].mean(axis=0)
+    return out
 
 
 NAMES = {"bam": "BAM", "stock": "stock packing, same formulation",
@@ -92,12 +109,62 @@ def plotMvsU(rows, t0, title, umf, refs):
     return colour
 
 
+def panelsByU(rows, width, height):
+    """The U of the rows, in order, and a figure of one panel (width x
+    height inches) a U, sharing y."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    Us = sorted(set(r["U"] for r in rows))
+    fig, axes = plt.subplots(1, len(Us), figsize=(max(width*len(Us), 6), height),
+                             sharey=True, squeeze=False)
+    return Us, fig, axes
+
+
+def plotLayers(rows, t0, title, colour, dem):
+    """layers.png: each run's window-averaged jetsam profile, a panel a U,
+    the DEM's (dem: {U: profile}) in black where it has that U."""
+    import matplotlib.pyplot as plt
+    Us, fig, axes = panelsByU(rows, 3.2, 3.6)
+    for ax, U in zip(axes[0], Us):
+        for r in rows:
+            if r["U"] == U:
+                k = len(r["prof"])
+                z = (np.arange(k) + 0.5)/k
+                ax.plot(r["prof"], z, marker="o", color=colour[r["model"]],
+                        label=NAMES.get(r["model"], r["model"]))
+        if U in dem:
+            k = len(dem[U])
+            ax.plot(dem[U], (np.arange(k) + 0.5)/k, "k--", marker="s", ms=4,
+                    label="CFD-DEM (its box, its window)")
+        ax.axvline(0.5, color="grey", ls=":", lw=1)
+        ax.set_xlim(0, 1)
+        ax.set_title("U = %g m/s" % U, fontsize=9)
+        ax.set_xlabel("jetsam fraction")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("height / H")
+    # one legend for all panels, below them: inside, it hid the profiles
+    handles = {}
+    for ax in axes[0]:
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(l, h)
+    fig.legend(list(handles.values()), list(handles), loc="lower center",
+               ncol=len(handles), fontsize=8)
+    fig.suptitle(title + " (mean over t ≥ %g s)" % t0, fontsize=9)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    fig.savefig("layers.png", dpi=110)
+    plt.close(fig)
+
+
 def fromTable(path, title, args):
-    """M_vs_U.png again from a results.dat"""
+    """M_vs_U.png and layers.png again from a results.dat"""
     t0 = float(re.search(r"window t >= (\S+) s", open(path).readline()).group(1))
-    rows = [dict(U=float(d[0]), model=d[1], M=float(d[2]), sd=float(d[3]))
+    rows = [dict(U=float(d[0]), model=d[1], M=float(d[2]), sd=float(d[3]),
+                 prof=np.array(list(map(float, d[7:]))))
             for d in (l.split() for l in open(path) if not l.startswith("#"))]
-    plotMvsU(sorted(rows, key=lambda r: (r["model"], r["U"])), t0, title, *marks(args))
+    rows.sort(key=lambda r: (r["model"], r["U"]))
+    colour = plotMvsU(rows, t0, title, *marks(args))
+    plotLayers(rows, t0, title, colour, demProfiles(args))
 
 
 def main():
@@ -159,9 +226,7 @@ def main():
     colour = plotMvsU(rows, t0, title, umf, refs)
     import matplotlib.pyplot as plt
 
-    Us = sorted(set(r["U"] for r in rows))
-    fig, axes = plt.subplots(1, len(Us), figsize=(max(3.6*len(Us), 6), 3.4),
-                             sharey=True, squeeze=False)
+    Us, fig, axes = panelsByU(rows, 3.6, 3.4)
     for ax, U in zip(axes[0], Us):
         for r in rows:
             if r["U"] == U:
@@ -178,26 +243,7 @@ def main():
     fig.savefig("M_vs_t.png", dpi=110)
     plt.close(fig)
 
-    fig, axes = plt.subplots(1, len(Us), figsize=(max(3.2*len(Us), 6), 3.6),
-                             sharey=True, squeeze=False)
-    for ax, U in zip(axes[0], Us):
-        for r in rows:
-            if r["U"] == U:
-                k = len(r["prof"])
-                z = (np.arange(k) + 0.5)/k
-                ax.plot(r["prof"], z, marker="o", color=colour[r["model"]],
-                        label=NAMES.get(r["model"], r["model"]))
-        ax.axvline(0.5, color="grey", ls=":", lw=1)
-        ax.set_xlim(0, 1)
-        ax.set_title("U = %g m/s" % U, fontsize=9)
-        ax.set_xlabel("jetsam fraction")
-        ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("height / H")
-    axes[0][0].legend(fontsize=8)
-    fig.suptitle(title + " (mean over t ≥ %g s)" % t0, fontsize=9)
-    fig.tight_layout()
-    fig.savefig("layers.png", dpi=110)
-    plt.close(fig)
+    plotLayers(rows, t0, title, colour, demProfiles(sys.argv[4:]))
     print(open("results.md").read())
 
 
