@@ -52,6 +52,16 @@ def demWindow(demDir, U=None):
     return default if U is None else own.get(float(U), default)
 
 
+def demTables(demDir):
+    """The CFD-DEM references of a DEM folder, by U: [(U, <demDir>/data/
+    dem-U<U>, the start of its window)], U as a number, in order."""
+    runs = []
+    for d in glob.glob(os.path.join(demDir, "data", "dem-U*")):
+        U = float(d.rsplit("-U", 1)[1])
+        runs.append((U, d, demWindow(demDir, U)))
+    return sorted(runs)
+
+
 def blockMean(case, t0, t1=None, nBlocks=5, cloud="kinematicCloud"):
     """M over [t0, t1] (t1 default: the last row) and the standard error of
     that mean from nBlocks block means (M is correlated row to row, so the

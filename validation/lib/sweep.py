@@ -60,11 +60,9 @@ def demProfiles(args):
     out = {}
     for x in args:
         if x.startswith("dem:"):
-            dem = x[4:]
-            for d in glob.glob(os.path.join(dem, "data", "dem-U*")):
-                U = float(re.sub(r".*-U", "", d))
+            for U, d, t0 in s.demTables(x[4:]):
                 L = s.layers(d)
-                out[U] = L[L[:, 0] >= s.demWindow(dem, U) - 1e-9, 2:].mean(axis=0)
+                out[U] = L[L[:, 0] >= t0 - 1e-9, 2:].mean(axis=0)
     return out
 
 
@@ -156,13 +154,20 @@ def plotLayers(rows, t0, title, colour, dem):
     plt.close(fig)
 
 
-def fromTable(path, title, args):
-    """M_vs_U.png and layers.png again from a results.dat"""
+def readTable(path):
+    """The window start t0 and the rows of a results.dat that main wrote:
+    dicts of U, model, M, sd and prof (the window-averaged profile), in
+    model and U order."""
     t0 = float(re.search(r"window t >= (\S+) s", open(path).readline()).group(1))
     rows = [dict(U=float(d[0]), model=d[1], M=float(d[2]), sd=float(d[3]),
                  prof=np.array(list(map(float, d[7:]))))
             for d in (l.split() for l in open(path) if not l.startswith("#"))]
-    rows.sort(key=lambda r: (r["model"], r["U"]))
+    return t0, sorted(rows, key=lambda r: (r["model"], r["U"]))
+
+
+def fromTable(path, title, args):
+    """M_vs_U.png and layers.png again from a results.dat"""
+    t0, rows = readTable(path)
     colour = plotMvsU(rows, t0, title, *marks(args))
     plotLayers(rows, t0, title, colour, demProfiles(args))
 

@@ -13,33 +13,20 @@ DEM and of each model, and the rms over the layers of the difference of
 the jetsam profiles (the profiles have the same number of layers, each a
 tenth of its own bed's height, so the rms compares where the jetsam is
 relative to each bed).  Writes the markdown table to stdout."""
-import glob
-import os
-import re
 import sys
-
-import numpy as np
 
 from blendedMPPIC import segregationData as s
 from compareRuns import profileRms, summarise
+from sweep import readTable
 
 
 def sweepRows(paths):
     """{(U, model): (M, sd, profile, window)} of sweep.py's tables."""
     rows = {}
     for p in paths:
-        window = ""
-        with open(p) as f:
-            for line in f:
-                if line.startswith("#"):
-                    m = re.search(r"window (t >= [0-9.]+ s)", line)
-                    window = m.group(1) if m else window
-                    continue
-                w = line.split()
-                if len(w) < 8:
-                    continue
-                rows[(float(w[0]), w[1])] = (float(w[2]), float(w[3]),
-                                             np.array(list(map(float, w[7:]))), window)
+        t0, table = readTable(p)
+        for r in table:
+            rows[(r["U"], r["model"])] = (r["M"], r["sd"], r["prof"], "t >= %g s" % t0)
     return rows
 
 
@@ -49,11 +36,8 @@ def main():
     dem, tables = sys.argv[1], sys.argv[2:]
     rows = sweepRows(tables)
     models = sorted({m for _, m in rows})
-    refs = {}
-    for d in glob.glob(os.path.join(dem, "data", "dem-U*")):
-        U = float(re.sub(r".*-U", "", d))
-        if any(u == U for u, _ in rows):
-            refs[U] = summarise("DEM", d, s.demWindow(dem, U))
+    refs = {U: summarise("DEM", d, t0) for U, d, t0 in s.demTables(dem)
+            if any(u == U for u, _ in rows)}
     if not refs:
         sys.exit("sweepVsDEM.py: no U of %s has a DEM table in %s/data" % (" ".join(tables), dem))
     print("# The sweep (%s) against the CFD-DEM (%s/data)\n" % (", ".join(tables), dem))
