@@ -81,6 +81,8 @@ int main(int argc, char *argv[])
             maxParcelSpeedDefault, maxParcelSpeedRange
         );
 
+    #include "carrierVelocity.H"
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -97,7 +99,18 @@ int main(int argc, char *argv[])
         muc = rhoc*continuousPhaseTransport.nu();
 
         Info<< "Evolving " << kinematicCloud.name() << endl;
-        kinematicCloud.evolve();
+        if (carrierVelocity == carrierVelocityKind::flux)
+        {
+            // The cloud reads Uc: the flux velocity for the evolve only
+            const vectorField UcCell(Uc.primitiveField());
+            Uc.primitiveFieldRef() = fvc::reconstruct(phic)().primitiveField();
+            kinematicCloud.evolve();
+            Uc.primitiveFieldRef() = UcCell;
+        }
+        else
+        {
+            kinematicCloud.evolve();
+        }
         #include "checkParcelSpeed.H"
 
         // Update continuous phase volume fraction field

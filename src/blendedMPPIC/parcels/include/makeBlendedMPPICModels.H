@@ -16,7 +16,7 @@ License
 Description
     makeBlendedMPPICModels(CloudType): registers the models of the library
     that work on any kinematic cloud (the bed injection, the segregation
-    function object and the model-A particle force) for a cloud type whose
+    and momentum-budget function objects and the model-A particle force) for a cloud type whose
     run-time tables exist already (liblagrangianIntermediate's clouds, ours).
 
 \*---------------------------------------------------------------------------*/
@@ -26,6 +26,7 @@ Description
 
 #include "BedInjection.H"
 #include "Segregation.H"
+#include "MomentumBudget.H"
 #include "ModelAForce.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -34,6 +35,7 @@ Description
                                                                                \
     makeInjectionModelType(BedInjection, CloudType);                           \
     makeCloudFunctionObjectType(Segregation, CloudType);                       \
+    makeCloudFunctionObjectType(MomentumBudget, CloudType);                    \
     makeParticleForceModelType(ModelAForce, CloudType)
 
 

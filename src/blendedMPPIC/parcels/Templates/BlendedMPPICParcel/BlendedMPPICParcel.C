@@ -114,6 +114,38 @@ bool Foam::BlendedMPPICParcel<ParcelType>::correctionMove
 
 template<class ParcelType>
 template<class TrackCloudType>
+bool Foam::BlendedMPPICParcel<ParcelType>::hitPatch
+(
+    TrackCloudType& cloud,
+    trackingData& td
+)
+{
+    patchImpulses* J =
+        this->mesh().template getObjectPtr<patchImpulses>
+        (
+            patchImpulses::registryName(cloud.name())
+        );
+    if (!J)
+    {
+        return ParcelType::hitPatch(cloud, td);
+    }
+
+    // In the correction move U holds the correction velocity (swapped)
+    const label patchi = this->patch();
+    const vector U0 = this->U();
+    const bool handled = ParcelType::hitPatch(cloud, td);
+    J->add
+    (
+        patchi,
+        td.part() == trackingData::tpCorrectTrack,
+        this->nParticle()*this->mass()*(U0 - this->U())
+    );
+    return handled;
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
 void Foam::BlendedMPPICParcel<ParcelType>::calc
 (
     TrackCloudType& cloud,

@@ -44,6 +44,10 @@ Description
     that arrived from another processor moves by (1 - f)^2 of its
     correction, not (1 - f).
 
+    With a momentumBudget function object, each patch interaction adds the
+    momentum it takes from the parcel to the cloud's patchImpulses, by
+    patch and by pass (track or correction move).
+
     Everything else is MPPICParcel: the stock MPPICCloud::motion() drives it
     unchanged (O'Rourke & Snider, Powder Technol. 256 (2014) 39-51, for BAM).
 
@@ -60,6 +64,7 @@ SourceFiles
 #include "particle.H"
 #include "MPPICParcel.H"
 #include "parcelRequests.H"
+#include "patchImpulses.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -236,6 +241,12 @@ public:
                 trackingData& td,
                 const scalar trackTime
             );
+
+            //- A patch interaction, its impulse added to the cloud's
+            //  patchImpulses when a momentumBudget function object made
+            //  them
+            template<class TrackCloudType>
+            bool hitPatch(TrackCloudType& cloud, trackingData& td);
 
             //- Update the velocity over one sub-step and record the
             //  increment when the forces are on (linear track)

@@ -1,0 +1,97 @@
+"""Read the momentumBudget cloud function object's table (postProcessing/
+lagrangian/<cloud>/<name>/<t0>/budget.dat): where a bed's buoyant weight W
+goes, the upward forces on the particles over W, means over the table's
+rows.  Restarts add a folder per start time; the rows are joined in time
+order, a later start replacing the rows it repeats.
+
+    python3 -m blendedMPPIC.budget CASE [T0 [T1]] [--name momentumBudget]
+
+prints each column's mean over T0 < t <= T1 with its standard error (from
+the means of 10 blocks of the window, which the bed's bubbling correlates
+over tenths of a second).
+
+    python3 -m blendedMPPIC.budget --md OUT.md T0 T1 "LABEL=CASE" ...
+
+writes a markdown table, a row a case: dp, gas, each patch and contact,
+means over the window with dp's standard error.
+"""
+import argparse
+import glob
+import os
+
+import numpy as np
+
+
+def read(case, name="momentumBudget", cloud="kinematicCloud"):
+    """Column names and rows (Time first)."""
+    pattern = os.path.join(case, "postProcessing", "lagrangian", cloud, name,
+                           "*", "budget.dat")
+    files = sorted(glob.glob(pattern),
+                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
+    if not files:
+        raise SystemExit("no budget.dat in %s" % pattern)
+    names, rows = None, {}
+    for f in files:
+        for line in open(f):
+            if line.startswith("# Time"):
+                names = line[1:].split()
+            elif line.strip() and not line.startswith("#"):
+                r = [float(x) for x in line.split()]
+                rows[round(r[0], 12)] = r
+    return names, np.array([rows[t] for t in sorted(rows)])
+
+
+def window(case, t0=0.0, t1=np.inf, name="momentumBudget", blocks=10):
+    """{column: (mean, standard error)} over t0 < t <= t1."""
+    names, a = read(case, name)
+    w = (a[:, 0] > t0) & (a[:, 0] <= t1 + 1e-9)
+    if w.sum() < blocks:
+        raise SystemExit("%s: %d rows in (%g, %g], fewer than %d"
+                         % (case, w.sum(), t0, t1, blocks))
+    out = {}
+    for i, n in enumerate(names[1:], 1):
+        b = np.array([x.mean() for x in np.array_split(a[w, i], blocks)])
+        out[n] = (a[w, i].mean(), b.std(ddof=1)/np.sqrt(blocks))
+    return out
+
+
+def markdown(cases, t0, t1, title=""):
+    """A table of the budgets of [(label, case)] over (t0, t1]."""
+    wins = [(label, window(case, t0, t1)) for label, case in cases]
+    cols = ["dp", "gas", "accel", "contact"]
+    for _, b in wins:
+        cols += [k for k, (m, _) in b.items()
+                 if k not in cols and k != "W" and abs(m) >= 0.0005]
+    lines = [title, ""] if title else []
+    lines += ["| case | " + " | ".join(cols) + " |",
+              "|---|" + "---|"*len(cols)]
+    for label, b in wins:
+        cells = []
+        for k in cols:
+            m, e = b.get(k, (0.0, 0.0))
+            cells.append("%.3f ± %.3f" % (m, e) if k == "dp" else "%.3f" % m)
+        lines.append("| %s | %s |" % (label, " | ".join(cells)))
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    import sys
+    if len(sys.argv) > 1 and sys.argv[1] == "--md":
+        out, t0, t1 = sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
+        cases = [a.split("=", 1) for a in sys.argv[5:]]
+        with open(out, "w") as f:
+            f.write(markdown(cases, t0, t1))
+        return
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("t0", nargs="?", type=float, default=0.0)
+    ap.add_argument("t1", nargs="?", type=float, default=np.inf)
+    ap.add_argument("--name", default="momentumBudget")
+    a = ap.parse_args()
+    for n, (m, e) in window(a.case, a.t0, a.t1, a.name).items():
+        if n == "W" or abs(m) > 5e-4 or n in ("dp", "gas", "accel", "contact"):
+            print("%-18s %10.4f +- %.4f" % (n, m, e))
+
+
+if __name__ == "__main__":
+    main()
