@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Stability matrix of the blended acceleration model (issue 6, item 4):
+"""Stability matrix of the blended acceleration model:
 short runs at the corners of what a user's scene can hold, each asserting
 
   - the run ends (no floating point exception, no NaN in the log),

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Table and plot of validation/benchmark: results.dat rows are
+"""Table and plot of validation/performance/benchmark: results.dat rows are
 N_nominal parcels model round s_per_step maxRSS_kB.
 
     benchmark.py results.dat SPIN STEPS SKIP

@@ -70,7 +70,7 @@ Foam::BlendingFunctions::table::table
     // over-packed cells reach theta 1.4-2 (validation/blowUps), and a
     // polynomial that is fine on [0, 1] can leave [0, 1] there
     const label n = 2000;
-    scalar prev = -VGREAT;
+    scalar prev = -VGREAT, thetaPrev = 0;
     for (label i = 0; i <= n; ++i)
     {
         const scalar theta = thetaMax*scalar(i)/n;
@@ -86,10 +86,11 @@ Foam::BlendingFunctions::table::table
         {
             FatalIOErrorInFunction(dict)
                 << setprecision(6) << "phi is not monotone: phi(" << theta << ") = " << v
-                << " < phi(" << scalar(i - 1)/n << ") = " << prev
+                << " < phi(" << thetaPrev << ") = " << prev
                 << "; phi must not decrease with theta" << exit(FatalIOError);
         }
         prev = v;
+        thetaPrev = theta;
     }
 }
 

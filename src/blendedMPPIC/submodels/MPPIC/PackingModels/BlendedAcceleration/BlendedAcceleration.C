@@ -326,7 +326,7 @@ setSize
 {
     // DynamicLists: reallocated only when the cloud outgrows them (a step
     // that allocated them anew page-faulted on every one: 6 % of a step
-    // at 1e5 parcels, validation/benchmark)
+    // at 1e5 parcels, validation/performance/benchmark)
     cell.setSize(n);
     mass.setSize(n);
     inner.setSize(n);
@@ -397,12 +397,12 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     // cell average is about zero, so blending it would switch it off where
     // phi = 1 and leave the relative velocities there undamped (a settled
     // binary sediment then kept velocity fluctuations of 2 cm/s and
-    // re-mixed, see README).  The contact correction carries the sub-cell
-    // structure that keeps a bed from over-packing (the implicit model's
-    // normal flux blended with the position in the cell), which a cell
-    // average destroys, and the implicit model's is the same for all
-    // particles at a location already (blending it too let a packed bed
-    // over-pack to theta = 1.4 and fail within 500 steps).
+    // re-mixed, in a trial of that blend).  The contact correction carries
+    // the sub-cell structure that keeps a bed from over-packing (the
+    // implicit model's normal flux blended with the position in the cell),
+    // which a cell average destroys, and the implicit model's is the same
+    // for all particles at a location already (blending it too let a packed
+    // bed over-pack to theta = 1.4 and fail within 500 steps).
     // One pass over the cloud (a linked list: each pass is a cache miss
     // per parcel) gathers all that the schemes need.
     label i = 0;

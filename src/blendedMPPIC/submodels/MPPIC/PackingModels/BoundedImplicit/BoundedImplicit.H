@@ -32,7 +32,7 @@ Description
       |UCorrect| dt <= Co delta_c, the direction kept.  However large the
       stress derivative grows, the correction then displaces a parcel by
       less than a cell per step; the MFIX-Exa MP-PIC caps a parcel's
-      velocity in the same spirit (issue 21's sources).
+      velocity in the same spirit.
     - correctionLimitingMethod (default none): v1912's limiter of its
       explicit model, Snider (2001) eqs. 39-41: each component of the
       correction is bounded by (1 + e) times the parcel's slip against the
@@ -45,7 +45,7 @@ Description
       volume is sum(m)/V, so the density the correction needs is
       sum(m)/sum(V) (volume).  Equal for one material; for 50/50 by volume
       glass/iron (2500/7800) mass is 26 % above volume, so v1912's
-      correction is 21 % weaker than the stress asks (issue 22, item 3).
+      correction is 21 % weaker than the stress asks.
     The stress is the particleStressModel's: boundedHarrisCrighton keeps
     dTau/dTheta finite past close pack.  With wallImpulse off,
     maxCorrectionCo 0, densityAverage mass and no limiting method, the
