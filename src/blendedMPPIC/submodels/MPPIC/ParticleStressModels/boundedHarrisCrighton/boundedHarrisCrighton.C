@@ -78,6 +78,22 @@ Foam::ParticleStressModels::boundedHarrisCrighton::boundedHarrisCrighton
     const Pair<scalar> b(atAlpha(alphaBound_));
     tauBound_ = b.first();
     dTauBound_ = b.second();
+
+    // Below the branch point the bound cuts into the physical stress: a
+    // packed bed is then held by the tangent, softer than HarrisCrighton
+    const scalar eps = dict.get<scalar>("eps");
+    const scalar branch = (alphaPacked_ - eps)/(1 - eps);
+    if (alphaBound_ < branch - 1e-6)
+    {
+        WarningInFunction
+            << "alphaBound " << alphaBound_ << " in " << dict.name()
+            << " is below HarrisCrighton's branch point " << branch
+            << " (alphaPacked " << alphaPacked_ << ", eps " << eps
+            << "): from " << alphaBound_ << " on the stress rises only"
+            << " linearly, so a packed bed compresses past alphaPacked"
+            << " (the settling column's stock model: cells to about 0.73)"
+            << endl;
+    }
 }
 
 

@@ -39,6 +39,10 @@ Description
     beyond it the stress rises only through the eps regularisation,
     which is numerics, not physics.  With eps 1e-2 and alphaPacked 0.65
     (the scene tutorials) that is aB = 0.6465 and tau' <= 3.4e4 pSolid.
+    An alphaBound below that point cuts into the stress itself: the
+    tangent then holds a packed bed, softer than HarrisCrighton, and the
+    bed compresses past alphaPacked (the settling column, 0.62 with eps
+    1e-7: stock's cells reach 0.73).  The model warns at start-up.
 
     Reference:
         Harris, S.E., Crighton, D.G. (1994). Solitons, solitary waves,
