@@ -13,7 +13,8 @@ over tenths of a second).
     python3 -m blendedMPPIC.budget --md OUT.md T0 T1 "LABEL=CASE" ...
 
 writes a markdown table, a row a case: dp, gas, each patch and contact,
-means over the window with dp's standard error.
+means over the window with dp's standard error; --png OUT.png the same
+as stacked bars (who carries the weight).
 """
 import argparse
 import glob
@@ -74,11 +75,44 @@ def markdown(cases, t0, t1, title=""):
     return "\n".join(lines) + "\n"
 
 
+def bars(cases, t0, t1, out, title=""):
+    """Stacked bars of who carries W: the gas (dp), each patch, contact."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    wins = [(label, window(case, t0, t1)) for label, case in cases]
+    parts = ["dp", "contact"]
+    for _, b in wins:
+        parts += [k for k, (m, _) in b.items() if k not in parts + ["W", "gas", "accel"]
+                  and abs(m) >= 0.005]
+    fig, ax = plt.subplots(figsize=(3.0 + 0.6*len(wins), 4.2))
+    x = np.arange(len(wins))
+    lo, hi = np.zeros(len(wins)), np.zeros(len(wins))
+    for k in parts:
+        v = np.array([b.get(k, (0.0, 0.0))[0] for _, b in wins])
+        base = np.where(v >= 0, hi, lo)
+        ax.bar(x, v, 0.7, bottom=base, label={"dp": "gas (pressure drop)",
+               "contact": "contact correction"}.get(k, k + " rebounds"))
+        hi += np.where(v >= 0, v, 0)
+        lo += np.where(v < 0, v, 0)
+    ax.axhline(1, color="k", lw=0.8)
+    ax.set_xticks(x)
+    ax.set_xticklabels([label for label, _ in wins], rotation=45, ha="right", fontsize=8)
+    ax.set_ylabel("upward force / buoyant weight")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
 def main():
     import sys
-    if len(sys.argv) > 1 and sys.argv[1] == "--md":
+    if len(sys.argv) > 1 and sys.argv[1] in ("--md", "--png"):
         out, t0, t1 = sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
         cases = [a.split("=", 1) for a in sys.argv[5:]]
+        if sys.argv[1] == "--png":
+            bars(cases, t0, t1, out)
+            return
         with open(out, "w") as f:
             f.write(markdown(cases, t0, t1))
         return
