@@ -79,14 +79,18 @@ Foam::word Foam::ModelAForce<CloudType>::dragName(const dictionary& dict)
 
 
 template<class CloudType>
-Foam::word Foam::ModelAForce<CloudType>::alphacName(const dictionary& dict)
+Foam::word Foam::ModelAForce<CloudType>::alphacName
+(
+    const dictionary& dict,
+    const word& drag
+)
 {
     const word name
     (
         dict.lookupOrDefault<word>
         (
             "alphac",
-            dict.subDict(dragName(dict)).lookupOrDefault<word>
+            dict.subDict(drag).lookupOrDefault<word>
             (
                 "alphac", word::null
             )
@@ -107,10 +111,11 @@ template<class CloudType>
 const Foam::volScalarField& Foam::ModelAForce<CloudType>::alphacField
 (
     const fvMesh& mesh,
-    const dictionary& dict
+    const dictionary& dict,
+    const word& drag
 )
 {
-    const word name(alphacName(dict));
+    const word name(alphacName(dict, drag));
     if (!mesh.foundObject<volScalarField>(name))
     {
         FatalIOErrorInFunction(dict)
@@ -153,17 +158,18 @@ Foam::ModelAForce<CloudType>::ModelAForce
 :
     ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
     pName_(dict.lookupOrDefault<word>("p", "p")),
+    dragName_(dragName(dict)),
     drag_
     (
         ParticleForce<CloudType>::New
         (
             owner,
             mesh,
-            dict.subDict(dragName(dict)),
-            dragName(dict)
+            dict.subDict(dragName_),
+            dragName_
         )
     ),
-    alphac_(alphacField(mesh, dict)),
+    alphac_(alphacField(mesh, dict, dragName_)),
     withGravity_(checkForceList(dict)),
     gradp_()
 {
@@ -187,6 +193,7 @@ Foam::ModelAForce<CloudType>::ModelAForce(const ModelAForce& f)
 :
     ParticleForce<CloudType>(f),
     pName_(f.pName_),
+    dragName_(f.dragName_),
     drag_(f.drag_->clone()),
     alphac_(f.alphac_),
     withGravity_(f.withGravity_),

@@ -107,6 +107,9 @@ class ModelAForce
         //- The name of the gas pressure field
         const word pName_;
 
+        //- The name of the wrapped drag law, its sub-dictionary
+        const word dragName_;
+
         //- The wrapped drag law
         autoPtr<ParticleForce<CloudType>> drag_;
 
@@ -126,14 +129,16 @@ class ModelAForce
         //- The name of the drag law's sub-dictionary
         static word dragName(const dictionary& dict);
 
-        //- The name of the carrier volume fraction field
-        static word alphacName(const dictionary& dict);
+        //- The name of the carrier volume fraction field: dict's alphac,
+        //  else the drag law's
+        static word alphacName(const dictionary& dict, const word& drag);
 
         //- The carrier volume fraction field, with a clear error
         static const volScalarField& alphacField
         (
             const fvMesh& mesh,
-            const dictionary& dict
+            const dictionary& dict,
+            const word& drag
         );
 
         //- Whether the force list of dict holds the gravity force; refuses
