@@ -1,0 +1,91 @@
+"""Where a bed holds its particle types together: from the written fields
+of a run (ascii), per time, each particle's cell volume fraction theta
+(1 - alpha.<fluid> of its cell) and, in every cell holding both types,
+the slip between the types' mean vertical velocities (jetsam minus
+flotsam) and the agitation
+(the mass-weighted rms of the cell's particle velocities about their mean).
+
+    python3 -m blendedMPPIC.slipStats CASE T0 T1 OUT.md [--jetsam 1] [--fluid air]
+
+writes the particle-weighted distribution of the theta a particle sees,
+and the mean slip w_jetsam - w_flotsam and mean agitation in bins of
+theta (cells holding both types, weighted by their particle mass), over the
+writes in T0 <= t <= T1.  Works for MP-PIC and CFD-DEM runs alike (one
+parcel or particle a row); binary writes must be converted first
+(foamFormatConvert with writeFormat ascii).
+"""
+import argparse
+import os
+import re
+
+import numpy as np
+
+from blendedMPPIC import foamio
+
+EDGES = np.arange(0.0, 0.70001, 0.05)
+
+
+def cells_of(case, t, cloud):
+    """Each parcel's cell, from the positions file ((x y z) cell ...)."""
+    txt = open(os.path.join(case, t, "lagrangian", cloud, "positions")).read()
+    return np.array([int(c) for c in re.findall(r"\(\S+ \S+ \S+\) (\d+)", txt)])
+
+
+def stats(case, t0, t1, jetsam=1, fluid="air", cloud="kinematicCloud"):
+    times = sorted((d for d in os.listdir(case)
+                    if re.match(r"^[0-9.eE+-]+$", d) and t0 - 1e-9 <= float(d) <= t1 + 1e-9
+                    and os.path.isdir(os.path.join(case, d, "lagrangian", cloud))),
+                   key=float)
+    if not times:
+        raise SystemExit("%s: no writes with a cloud in [%g, %g]" % (case, t0, t1))
+    nb = len(EDGES) - 1
+    hist = np.zeros(nb)
+    slip = np.zeros(nb); agit = np.zeros(nb); wsum = np.zeros(nb)
+    for t in times:
+        alpha = np.asarray(foamio.read_internal(os.path.join(case, t, "alpha." + fluid)))
+        c = foamio.read_cloud(case, t, ("typeId", "nParticle", "d", "rho", "U"), cloud)
+        cell, m, U, typ = cells_of(case, t, cloud), c["mass"], c["U"], c["typeId"]
+        theta = 1 - alpha[cell]
+        b = np.clip(np.digitize(theta, EDGES) - 1, 0, nb - 1)
+        hist += np.bincount(b, m, nb)
+        n = len(alpha)
+        M = np.bincount(cell, m, n)
+        Um = np.stack([np.bincount(cell, m*U[:, k], n) for k in range(3)], 1)/np.maximum(M, 1e-300)[:, None]
+        var = np.bincount(cell, m*((U - Um[cell])**2).sum(1), n)/np.maximum(M, 1e-300)
+        mj = np.bincount(cell[typ == jetsam], m[typ == jetsam], n)
+        mf = np.bincount(cell[typ != jetsam], m[typ != jetsam], n)
+        wj = np.bincount(cell[typ == jetsam], (m*U[:, 2])[typ == jetsam], n)/np.maximum(mj, 1e-300)
+        wf = np.bincount(cell[typ != jetsam], (m*U[:, 2])[typ != jetsam], n)/np.maximum(mf, 1e-300)
+        both = (mj > 0) & (mf > 0)
+        cb = np.clip(np.digitize(1 - alpha, EDGES) - 1, 0, nb - 1)
+        slip += np.bincount(cb[both], (M*(wj - wf))[both], nb)
+        agit += np.bincount(cb[both], (M*np.sqrt(var))[both], nb)
+        wsum += np.bincount(cb[both], M[both], nb)
+    return times, hist/hist.sum(), slip/np.maximum(wsum, 1e-300), agit/np.maximum(wsum, 1e-300), wsum/wsum.sum()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("t0", type=float)
+    ap.add_argument("t1", type=float)
+    ap.add_argument("out")
+    ap.add_argument("--jetsam", type=int, default=1)
+    ap.add_argument("--fluid", default="air")
+    a = ap.parse_args()
+    times, h, s, g, w = stats(a.case, a.t0, a.t1, a.jetsam, a.fluid)
+    lines = ["%s, %d writes over %s-%s s: per bin of the cell's theta, the mass fraction of the"
+             " particles in it, and over the cells holding both types (their share of the"
+             " mass in such cells) the mean w_jetsam - w_flotsam (negative: the jetsam sinks through the flotsam) and the agitation (m/s)."
+             % (os.path.basename(os.path.normpath(a.case)), len(times), times[0], times[-1]), "",
+             "| theta | particles | cells with both | slip | agitation |", "|---|---|---|---|---|"]
+    for i in range(len(h)):
+        if h[i] > 0 or w[i] > 0:
+            lines.append("| %.2f-%.2f | %.3f | %.3f | %.4f | %.4f |"
+                         % (EDGES[i], EDGES[i + 1], h[i], w[i], s[i], g[i]))
+    open(a.out, "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
