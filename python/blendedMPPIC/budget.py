@@ -1,7 +1,7 @@
 """Read the momentumBudget cloud function object's table (postProcessing/
-lagrangian/<cloud>/<name>/<t0>/budget.dat): where a bed's buoyant weight W
-goes, the upward forces on the particles over W, means over the table's
-rows.  Restarts add a folder per start time; the rows are joined in time
+lagrangian/<cloud>/<name>/<t0>/budget.dat, or a folder holding
+budget.dat): where a bed's buoyant weight W goes, the upward forces on the
+particles over W, means over the table's rows.  Restarts add a folder per start time; the rows are joined in time
 order, a later start replacing the rows it repeats.
 
     python3 -m blendedMPPIC.budget CASE [T0 [T1]] [--name momentumBudget]
@@ -17,29 +17,18 @@ means over the window with dp's standard error; --png OUT.png the same
 as stacked bars (who carries the weight).
 """
 import argparse
-import glob
-import os
 
 import numpy as np
 
+from blendedMPPIC import segregationData
+
 
 def read(case, name="momentumBudget", cloud="kinematicCloud"):
-    """Column names and rows (Time first)."""
-    pattern = os.path.join(case, "postProcessing", "lagrangian", cloud, name,
-                           "*", "budget.dat")
-    files = sorted(glob.glob(pattern),
-                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    if not files:
-        raise SystemExit("no budget.dat in %s" % pattern)
-    names, rows = None, {}
-    for f in files:
-        for line in open(f):
-            if line.startswith("# Time"):
-                names = line[1:].split()
-            elif line.strip() and not line.startswith("#"):
-                r = [float(x) for x in line.split()]
-                rows[round(r[0], 12)] = r
-    return names, np.array([rows[t] for t in sorted(rows)])
+    """Column names and rows (Time first), from a case or from a folder
+    holding budget.dat (validation data)."""
+    files = segregationData.table_files(case, "budget.dat", cloud, name)
+    names = next(l[1:].split() for l in open(files[0]) if l.startswith("# Time"))
+    return names, segregationData.read_table(case, "budget.dat", cloud, name)
 
 
 def window(case, t0=0.0, t1=np.inf, name="momentumBudget", blocks=10):

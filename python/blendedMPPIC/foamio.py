@@ -1,7 +1,9 @@
 """Read OpenFOAM ascii fields (lagrangian IOFields and volField internal
 fields) into numpy arrays.  Only what the tests and post-processing need:
-uniform or nonuniform List<scalar>, List<vector>, List<label>."""
+uniform or nonuniform List<scalar>, List<vector>, List<label>; and the
+table of a surfaceFieldValue function object."""
 
+import glob
 import os
 import re
 import numpy as np
@@ -96,3 +98,27 @@ def read_parcels(case, time, fields, cloud="kinematicCloud"):
     out["key"] = out["origProcId"].astype(np.int64)*10**9 + out["origId"].astype(np.int64)
     order = np.argsort(out["key"])
     return {k: v[order] for k, v in out.items()}
+
+
+def surface_field_value(case, name):
+    """Time, value and the surface's area (its header's 'Area :') of the
+    surfaceFieldValue function object name of a case (postProcessing/
+    <name>/<t0>/surfaceFieldValue.dat): restarts add a folder per start
+    time, joined in time order, a later start replacing the rows it
+    repeats."""
+    rows, area = {}, None
+    files = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*", "surfaceFieldValue.dat")),
+                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
+    if not files:
+        raise SystemExit("no postProcessing/%s in %s" % (name, case))
+    for f in files:
+        for line in open(f):
+            if line.startswith("#"):
+                m = re.match(r"#\s*Area\s*:\s*(\S+)", line)
+                if m:
+                    area = float(m.group(1))
+                continue
+            t, v = line.split()[:2]
+            rows[round(float(t), 12)] = float(v)
+    t = np.array(sorted(rows))
+    return t, np.array([rows[k] for k in t]), area

@@ -8,20 +8,29 @@ import os
 import numpy as np
 
 
-def read_table(case, name, cloud="kinematicCloud"):
-    """From a case, or from a folder holding the tables (validation data)."""
-    rows = {}
+def table_files(case, name, cloud="kinematicCloud", function="segregation"):
+    """A cloud function object's table files in start-time order, from a
+    case, or the one in a folder holding the tables (validation data)."""
     pattern = os.path.join(case, "postProcessing", "lagrangian", cloud,
-                           "segregation", "*", name)
+                           function, "*", name)
     files = sorted(glob.glob(pattern),
                    key=lambda p: float(os.path.basename(os.path.dirname(p))))
     if not files and os.path.isfile(os.path.join(case, name)):
         files = [os.path.join(case, name)]
+    if not files:
+        raise SystemExit("no %s in %s" % (name, pattern))
+    return files
+
+
+def read_table(case, name, cloud="kinematicCloud", function="segregation"):
+    """From a case, or from a folder holding the tables (validation data)."""
+    rows = {}
+    files = table_files(case, name, cloud, function)
     for f in files:
         for r in np.atleast_2d(np.loadtxt(f, comments="#")):
             rows[round(r[0], 12)] = r
     if not rows:
-        raise SystemExit("no %s in %s" % (name, pattern))
+        raise SystemExit("no rows in %s" % " ".join(files))
     return np.array([rows[t] for t in sorted(rows)])
 
 

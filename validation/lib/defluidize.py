@@ -15,42 +15,23 @@ highest velocity; U_mf is where the packed branch (the stages with dp below
 b >= 0: a branch that bends down is fitted dp = a U)
 reaches the plateau (the usual construction; for a binary bed the curve
 bends gradually between the types' U_mf).  Writes <prefix>.md, <prefix>.dat, <prefix>.png."""
-import glob
 import os
 import re
 import sys
 
 import numpy as np
 
+from blendedMPPIC import foamio
 from blendedMPPIC import segregationData as sd
 
 G = 9.81
 
 
-def fo_table(case, name):
-    rows, area = {}, None
-    files = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*", "surfaceFieldValue.dat")),
-                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    if not files:
-        raise SystemExit("no postProcessing/%s in %s" % (name, case))
-    for f in files:
-        for line in open(f):
-            if line.startswith("#"):
-                m = re.match(r"#\s*Area\s*:\s*(\S+)", line)
-                if m:
-                    area = float(m.group(1))
-                continue
-            t, v = line.split()[:2]
-            rows[round(float(t), 12)] = float(v)
-    t = np.array(sorted(rows))
-    return t, np.array([rows[k] for k in t]), area
-
-
 def main():
     case, prefix, title, stagesArg = sys.argv[1:5]
     stages = [tuple(map(float, s.split())) for s in stagesArg.split(";")]
-    tb, pb, area = fo_table(case, "pBottom")
-    tt, pt, _ = fo_table(case, "pTop")
+    tb, pb, area = foamio.surface_field_value(case, "pBottom")
+    tt, pt, _ = foamio.surface_field_value(case, "pTop")
     n = min(len(tb), len(tt))
     assert np.allclose(tb[:n], tt[:n]), "pBottom and pTop rows differ in time"
     t, dp = tb[:n], pb[:n] - pt[:n]
