@@ -83,6 +83,16 @@ int main(int argc, char *argv[])
 
     #include "carrierVelocity.H"
 
+    // DPMFoam's equations keep no old time of alpha_c, so a run's first
+    // step has ddt(alpha_c) = 0.  Right at t = 0, where the bed appears in
+    // that step; after a restart it would drop that step's change of the
+    // particle volume from continuity (a pressure kick that model A passes
+    // to every parcel).  A cloud read at start is the old time.
+    if (returnReduce(kinematicCloud.size(), sumOp<label>()) > 0)
+    {
+        alphac.oldTime();
+    }
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())

@@ -132,4 +132,38 @@ bool Foam::readSwitch
 }
 
 
+void Foam::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& allowed,
+    const string& what
+)
+{
+    for (const entry& e : dict)
+    {
+        const word& key = e.keyword();
+        bool known = allowed.found(key);
+        for (const word& a : allowed)
+        {
+            // "*Coeffs": any keyword that ends in "Coeffs"
+            if (!known && a.size() > 1 && a[0] == '*')
+            {
+                const word tail(a.substr(1));
+                known =
+                    key.size() > tail.size()
+                 && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
+            }
+        }
+        if (!known)
+        {
+            FatalIOErrorInFunction(dict)
+                << "unknown keyword '" << key << "' in " << dict.name()
+                << (what.empty() ? "" : " (") << what.c_str()
+                << (what.empty() ? "" : ")") << "; allowed " << allowed
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 // ************************************************************************* //

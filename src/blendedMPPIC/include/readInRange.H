@@ -15,8 +15,9 @@ License
 
 Description
     Reading a keyword with a clear FatalIOError: a missing keyword, a value
-    out of its range, a word not among the allowed ones, names the keyword,
-    the value and what is allowed.  One piece of code for every model of
+    out of its range, a word not among the allowed ones, a keyword the
+    dictionary does not know, names the keyword, the value and what is
+    allowed.  One piece of code for every model of
     the library.
 
     v1912 has the parts but not the messages: dictionary::getCheck says
@@ -92,6 +93,18 @@ bool readSwitch
     const dictionary& dict,
     const word& key,
     const bool deflt = false
+);
+
+//- Refuse any keyword of dict that is not among allowed, so that a
+//  misspelt optional keyword does not fall back to its default; an
+//  allowed "*Coeffs" admits every keyword that ends in "Coeffs" (the
+//  sub-model dictionaries kept beside the selected one); what names the
+//  dictionary's role in the message
+void checkKeywords
+(
+    const dictionary& dict,
+    const wordList& allowed,
+    const string& what
 );
 
 //- A required word that names one of names; what says what it names

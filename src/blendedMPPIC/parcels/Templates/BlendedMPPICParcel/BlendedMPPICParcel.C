@@ -69,14 +69,13 @@ bool Foam::BlendedMPPICParcel<ParcelType>::move
         DDt_ = 0;
     }
 
-    if (td.part() == trackingData::tpCorrectTrack)
+    if
+    (
+        td.part() == trackingData::tpCorrectTrack
+     && parcelRequests::of(cloud.packingModel()).keepWallImpulse()
+    )
     {
-        const parcelRequests* req =
-            dynamic_cast<const parcelRequests*>(&cloud.packingModel());
-        if (req && req->keepWallImpulse())
-        {
-            return correctionMove(cloud, td, trackTime);
-        }
+        return correctionMove(cloud, td, trackTime);
     }
 
     return ParcelType::move(cloud, td, trackTime);
@@ -162,10 +161,7 @@ void Foam::BlendedMPPICParcel<ParcelType>::calc
     }
 
     // The cloud's own packing model says whether to record the drag
-    const parcelRequests* rec =
-        dynamic_cast<const parcelRequests*>(&cloud.packingModel());
-
-    if (rec && rec->recordDrag())
+    if (parcelRequests::of(cloud.packingModel()).recordDrag())
     {
         // Sp of the coupled forces, as KinematicParcel::calcVelocity
         // evaluates it at the start of the sub-step

@@ -25,12 +25,16 @@ Description
       overwrites U, so a rebound during the correction move is lost).
     The answers are the packing model's, so two clouds with different
     settings do not share them; a packing model that does not derive
-    from this class asks for neither.
+    from this class asks for neither.  of(model) gives a model's requests
+    and casts once per model object, not on every sub-step of every parcel
+    (a cast per call cost 4 % of a step of BAM split at 1e5 parcels).
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef parcelRequests_H
 #define parcelRequests_H
+
+#include <typeinfo>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,6 +44,29 @@ namespace Foam
 class parcelRequests
 {
 public:
+
+    //- The requests of a packing model: the model itself when it derives
+    //  from this class, else none.  An object's dynamic type is fixed, so
+    //  the cast is redone only when another object (or type) is asked.
+    template<class Model>
+    static const parcelRequests& of(const Model& model)
+    {
+        static const parcelRequests none;
+        static const Model* last = nullptr;
+        static const std::type_info* lastType = nullptr;
+        static const parcelRequests* answer = &none;
+
+        const std::type_info& type = typeid(model);
+        if (&model != last || &type != lastType)
+        {
+            const parcelRequests* r =
+                dynamic_cast<const parcelRequests*>(&model);
+            answer = r ? r : &none;
+            last = &model;
+            lastType = &type;
+        }
+        return *answer;
+    }
 
     virtual ~parcelRequests() = default;
 

@@ -163,6 +163,13 @@ Foam::MomentumBudget<CloudType>::MomentumBudget
     track_(owner.mesh().boundaryMesh().nNonProcessor(), Zero),
     correction_(track_.size(), Zero)
 {
+    checkKeywords
+    (
+        this->coeffDict(),
+        {"type", "interval", "lowerPatch", "upperPatch", "p"},
+        "cloud function " + typeName
+    );
+
     if (lower_ == upper_)
     {
         FatalIOErrorInFunction(this->coeffDict())

@@ -367,6 +367,16 @@ Foam::Segregation<CloudType>::Segregation
     ),
     step_(0)
 {
+    checkKeywords
+    (
+        this->coeffDict(),
+        {
+            "type", "jetsam", "interval", "nLayers", "upperFraction",
+            "bedFraction", "layerHeight", "window"
+        },
+        "cloud function " + typeName
+    );
+
     // Heights against gravity from the lowest point of the (static) mesh
     const vector g(owner.g().value());
     up_ = mag(g) > VSMALL ? -g/mag(g) : vector(0, 0, 1);

@@ -62,6 +62,11 @@ void Foam::BedInjection<CloudType>::readTypes()
                 << " is not a particle-type dictionary" << exit(FatalIOError);
         }
         const dictionary& t = e.dict();
+        checkKeywords
+        (
+            t, {"typeId", "d", "rho", "fraction", "nParticle"},
+            "a particle type of " + typeName
+        );
 
         particleType pt;
         pt.name = e.keyword();
@@ -442,6 +447,18 @@ Foam::BedInjection<CloudType>::BedInjection
     typeOf_(),
     current_(0)
 {
+    // v1912's InjectionModel's keywords and ours
+    checkKeywords
+    (
+        this->coeffDict(),
+        {
+            "type", "SOI", "massTotal", "parcelBasisType", "nParticle",
+            "minParticlesPerParcel", "injectorID", "box", "alpha",
+            "arrangement", "layers", "placement", "jitter", "seed", "types",
+            "U0"
+        },
+        "injection model " + typeName
+    );
     readTypes();
     generate();
     updateMesh();

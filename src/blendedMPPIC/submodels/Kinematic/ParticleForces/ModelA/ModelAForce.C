@@ -17,6 +17,7 @@ License
 
 #include "ModelAForce.H"
 #include "fvcGrad.H"
+#include "readInRange.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -28,6 +29,34 @@ namespace
 bool isDragName(const word& name)
 {
     return name.size() > 4 && name.compare(name.size() - 4, 4, "Drag") == 0;
+}
+
+// Laws of a particle alone: with no suspension in them, alpha_c times
+// their force is not the drag proper in a bed
+bool isSingleParticleLaw(const word& name)
+{
+    return name == "sphereDrag" || name == "nonSphereDrag";
+}
+
+// Whether a packing model anywhere in the cloud's sub-models adds v1912's
+// gravity term (applyGravity), model B's buoyancy of the suspension
+bool packingAppliesGravity(const dictionary& dict)
+{
+    for (const entry& e : dict)
+    {
+        if (e.isDict())
+        {
+            if (packingAppliesGravity(e.dict()))
+            {
+                return true;
+            }
+        }
+        else if (e.keyword() == "applyGravity" && dict.get<Switch>("applyGravity"))
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 } // End anonymous namespace
@@ -44,7 +73,7 @@ Foam::word Foam::ModelAForce<CloudType>::dragName(const dictionary& dict)
       : ParticleForce<CloudType>::dictionaryConstructorTablePtr_->sortedToc()
     )
     {
-        if (isDragName(name))
+        if (isDragName(name) && !isSingleParticleLaw(name))
         {
             allowed.append(name);
         }
@@ -56,6 +85,14 @@ Foam::word Foam::ModelAForce<CloudType>::dragName(const dictionary& dict)
         if (!e.isDict())
         {
             continue;
+        }
+        if (isSingleParticleLaw(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << e.keyword() << " in " << dict.name() << " is the drag of a"
+                << " particle alone: alpha_c times it is not the drag in a"
+                << " suspension, which model A needs; allowed " << allowed
+                << exit(FatalIOError);
         }
         if (!allowed.found(e.keyword()))
         {
@@ -85,17 +122,20 @@ Foam::word Foam::ModelAForce<CloudType>::alphacName
     const word& drag
 )
 {
-    const word name
+    const word lawName
     (
-        dict.lookupOrDefault<word>
-        (
-            "alphac",
-            dict.subDict(drag).lookupOrDefault<word>
-            (
-                "alphac", word::null
-            )
-        )
+        dict.subDict(drag).lookupOrDefault<word>("alphac", word::null)
     );
+    const word name(dict.lookupOrDefault<word>("alphac", lawName));
+    if (!lawName.empty() && name != lawName)
+    {
+        FatalIOErrorInFunction(dict)
+            << "alphac " << name << " in " << dict.name() << " is not the"
+            << " alphac " << lawName << " of its drag law " << drag
+            << ": the drag proper would use two carrier volume fractions;"
+            << " allowed the same field in both, or one of them"
+            << exit(FatalIOError);
+    }
     if (name.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -159,6 +199,7 @@ Foam::ModelAForce<CloudType>::ModelAForce
     ParticleForce<CloudType>(owner, mesh, dict, typeName, true),
     pName_(dict.lookupOrDefault<word>("p", "p")),
     dragName_(dragName(dict)),
+    alphac_(alphacField(mesh, dict, dragName_)),
     drag_
     (
         ParticleForce<CloudType>::New
@@ -169,16 +210,50 @@ Foam::ModelAForce<CloudType>::ModelAForce
             dragName_
         )
     ),
-    alphac_(alphacField(mesh, dict, dragName_)),
     withGravity_(checkForceList(dict)),
     gradp_()
 {
+    checkKeywords(dict, {"p", "alphac", dragName_}, "particle force " + typeName);
+
     if (!mesh.foundObject<volScalarField>(pName_))
     {
         FatalIOErrorInFunction(dict)
             << "p " << pName_ << " in " << dict.name() << ": no such field"
             << " (the gas pressure, kinematic as DPMFoam's; default p)"
             << exit(FatalIOError);
+    }
+    const dimensionSet pDims
+    (
+        mesh.lookupObject<volScalarField>(pName_).dimensions()
+    );
+    if (pDims != dimPressure/dimDensity)
+    {
+        FatalIOErrorInFunction(dict)
+            << "p " << pName_ << " in " << dict.name() << " has dimensions "
+            << pDims << ": model A multiplies it by rho_c, so it must be the"
+            << " kinematic pressure p/rho_c of DPMFoam, dimensions "
+            << dimPressure/dimDensity << exit(FatalIOError);
+    }
+
+    // Without the gravity force the gas would keep theta rho_c g
+    if (!withGravity_ && mag(owner.g().value()) > 0)
+    {
+        FatalIOErrorInFunction(dict.parent())
+            << "no gravity force in " << dict.parent().name() << " beside "
+            << typeName << ", but g = " << owner.g().value() << ": the"
+            << " particles would not carry their weight and the gas would"
+            << " keep theta rho_c g; allowed: gravity in the force list, or"
+            << " g = 0" << exit(FatalIOError);
+    }
+
+    if (packingAppliesGravity(owner.subModelProperties()))
+    {
+        FatalIOErrorInFunction(owner.subModelProperties())
+            << "applyGravity true in the packing model of "
+            << owner.subModelProperties().name() << " with " << typeName
+            << ": that is model B's buoyancy of the suspension, which model"
+            << " A's pressure gradient already gives; allowed applyGravity"
+            << " false" << exit(FatalIOError);
     }
 
     Info<< "    modelA: " << drag_->type() << " times " << alphac_.name()
@@ -194,8 +269,8 @@ Foam::ModelAForce<CloudType>::ModelAForce(const ModelAForce& f)
     ParticleForce<CloudType>(f),
     pName_(f.pName_),
     dragName_(f.dragName_),
-    drag_(f.drag_->clone()),
     alphac_(f.alphac_),
+    drag_(f.drag_->clone()),
     withGravity_(f.withGravity_),
     gradp_()
 {}

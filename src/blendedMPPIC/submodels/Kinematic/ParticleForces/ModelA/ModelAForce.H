@@ -43,6 +43,12 @@ Description
     holds the hydrostatic part, counts buoyancy once.  Without a gravity
     force in the list the rho_c g term is left out as well.
 
+    Refused at start-up, as what model A cannot be: a drag law of a
+    particle alone (sphereDrag, nonSphereDrag), an alphac beside the drag
+    law's that names another field, a p with the dimensions of a pressure
+    (it is multiplied by rho_c), g not zero with no gravity force in the
+    list, and applyGravity true in the packing model (model B's buoyancy).
+
     The force is coupled: the gas gets minus it, so its momentum equation
     carries -grad(p) + theta grad(p) = -alpha_c grad(p) and the drag proper,
     model A's gas equation, with no change to the solver.  The pressure
@@ -110,11 +116,12 @@ class ModelAForce
         //- The name of the wrapped drag law, its sub-dictionary
         const word dragName_;
 
+        //- Carrier volume fraction (before the drag law, which would look
+        //  its field up without naming the keyword)
+        const volScalarField& alphac_;
+
         //- The wrapped drag law
         autoPtr<ParticleForce<CloudType>> drag_;
-
-        //- Carrier volume fraction
-        const volScalarField& alphac_;
 
         //- Whether the force list holds v1912's gravity force, whose
         //  buoyancy is taken back here

@@ -17,6 +17,7 @@ License
 
 #include "linearBlending.H"
 #include "addToRunTimeSelectionTable.H"
+#include "readInRange.H"
 #include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -43,6 +44,9 @@ Foam::BlendingFunctions::linear::linear
     theta1_(readInRange("theta1", 0, alphaPacked, false, true)),
     theta2_(readInRange("theta2", 0, alphaPacked, true, false))
 {
+    // smoothStep too: it has linear's keywords
+    checkKeywords(dict, {"type", "theta1", "theta2"}, "blendingFunction");
+
     if (theta1_ >= theta2_)
     {
         FatalIOErrorInFunction(dict)

@@ -17,6 +17,7 @@ License
 
 #include "powerBlending.H"
 #include "addToRunTimeSelectionTable.H"
+#include "readInRange.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -40,7 +41,9 @@ Foam::BlendingFunctions::power::power
 :
     BlendingFunction(dict, alphaPacked),
     n_(readInRange("n", 0, 1000, true, false))
-{}
+{
+    checkKeywords(dict, {"type", "n"}, "blendingFunction " + typeName);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -17,6 +17,7 @@ License
 
 #include "tableBlending.H"
 #include "addToRunTimeSelectionTable.H"
+#include "readInRange.H"
 #include "IOmanip.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -42,6 +43,8 @@ Foam::BlendingFunctions::table::table
     BlendingFunction(dict, alphaPacked),
     phi_()
 {
+    checkKeywords(dict, {"type", "phi", "phiCoeffs"}, "blendingFunction " + typeName);
+
     if (!dict.found("phi"))
     {
         FatalIOErrorInFunction(dict)

@@ -262,6 +262,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     packedDamping_(Foam::readSwitch(coeffs_, "packedDamping")),
     faceLimit_(readFaceLimit(coeffs_)),
     inner_(newInner(coeffs_, owner)),
+    innerWallImpulse_(parcelRequests::of(inner_()).keepWallImpulse()),
     blending_(),
     theta_
     (
@@ -278,6 +279,16 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         zeroGradientFvPatchScalarField::typeName
     )
 {
+    checkKeywords
+    (
+        coeffs_,
+        {
+            "scheme", "packingModel", "packedDamping", "faceCrossingLimit",
+            "blendingFunction", "alphaPacked", "*Coeffs"
+        },
+        "packingModel " + typeName
+    );
+
     blending_ =
         BlendingFunction::New
         (

@@ -199,6 +199,9 @@ private:
         //- The inner packing model (contact stress)
         autoPtr<PackingModel<CloudType>> inner_;
 
+        //- The inner model's keepWallImpulse, asked once
+        const bool innerWallImpulse_;
+
         //- phi(theta)
         autoPtr<BlendingFunction> blending_;
 
@@ -316,9 +319,7 @@ public:
         //- The inner model's answer (boundedImplicit's wallImpulse)
         virtual bool keepWallImpulse() const
         {
-            const parcelRequests* r =
-                dynamic_cast<const parcelRequests*>(&inner_());
-            return r && r->keepWallImpulse();
+            return innerWallImpulse_;
         }
 };
 

@@ -110,6 +110,18 @@ Foam::PackingModels::BoundedImplicit<CloudType>::BoundedImplicit
     limiting_(),
     uAverage_(nullptr)
 {
+    // v1912's implicit model's keywords and ours
+    checkKeywords
+    (
+        coeffs_,
+        {
+            "alphaMin", "rhoMin", "applyLimiting", "applyGravity",
+            "particleStressModel", "wallImpulse", "maxCorrectionCo",
+            "densityAverage", "correctionLimitingMethod"
+        },
+        "packingModel " + typeName
+    );
+
     if (coeffs_.found("correctionLimitingMethod"))
     {
         limiting_ = CorrectionLimitingMethod::New

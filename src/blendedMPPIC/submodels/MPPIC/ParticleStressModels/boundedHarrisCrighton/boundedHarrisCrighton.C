@@ -75,6 +75,13 @@ Foam::ParticleStressModels::boundedHarrisCrighton::boundedHarrisCrighton
     tauBound_(0),
     dTauBound_(0)
 {
+    checkKeywords
+    (
+        dict,
+        {"type", "alphaPacked", "pSolid", "beta", "eps", "alphaBound"},
+        "particleStressModel " + typeName
+    );
+
     const Pair<scalar> b(atAlpha(alphaBound_));
     tauBound_ = b.first();
     dTauBound_ = b.second();
