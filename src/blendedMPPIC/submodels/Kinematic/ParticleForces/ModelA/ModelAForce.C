@@ -38,23 +38,26 @@ bool isSingleParticleLaw(const word& name)
     return name == "sphereDrag" || name == "nonSphereDrag";
 }
 
-// Whether a packing model anywhere in the cloud's sub-models adds v1912's
-// gravity term (applyGravity), model B's buoyancy of the suspension
-bool packingAppliesGravity(const dictionary& dict)
+// Whether the selected packing model, or the inner model it selects in
+// turn (blendedAcceleration's packingModel), adds v1912's gravity term
+// (applyGravity), model B's buoyancy of the suspension; the Coeffs of
+// models not selected do not count
+bool packingAppliesGravity(const dictionary& subModels)
 {
-    for (const entry& e : dict)
+    const dictionary* d = &subModels;
+    while (d->found("packingModel"))
     {
-        if (e.isDict())
+        const dictionary* coeffs =
+            d->findDict(d->get<word>("packingModel") + "Coeffs");
+        if (!coeffs)
         {
-            if (packingAppliesGravity(e.dict()))
-            {
-                return true;
-            }
+            return false;
         }
-        else if (e.keyword() == "applyGravity" && dict.get<Switch>("applyGravity"))
+        if (coeffs->lookupOrDefault<Switch>("applyGravity", false))
         {
             return true;
         }
+        d = coeffs;
     }
     return false;
 }
