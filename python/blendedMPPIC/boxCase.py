@@ -21,7 +21,9 @@ region, m), with the parcels placed uniformly at random (seeded) in it,
 U<i> (initial velocity "ux uy uz") and SOI<i> (injection time, s).
 injections=<file> replaces the injection models by the file's entries,
 cloudFunctions=<file> gives the cloudFunctions entries, topInteraction the
-patch interaction of the top (rebound or escape).
+patch interaction of the top (rebound or escape), gasWalls the gas velocity's
+condition at the walls (noSlip or slip), carrierVelocity the solver's gas
+velocity for the parcels (cell or flux; left out when empty, the default).
 Types differ by size only: one cloud has one rho0 in v1912.
 """
 import os
@@ -36,7 +38,7 @@ DEFAULTS = dict(
     application="blendedMPPICFoam", precision="17", decompose="1 1 2",
     topInteraction="rebound", e="0.97", packedDamping="off", faceCrossingLimit="off",
     interpU="cellPoint", stress="HarrisCrighton", wallImpulse="on", maxCo="0.5",
-    limiting="none", densityAverage="",
+    limiting="none", densityAverage="", gasWalls="noSlip", carrierVelocity="",
 )
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -261,11 +263,11 @@ coeffs { n (%s); }
 internalField uniform (0 0 0);
 boundaryField
 {
-    walls { type noSlip; }
+    walls { type %s; }
     bottom { %s }
     top { type pressureInletOutletVelocity; phi phi.air; inletValue uniform (0 0 0); value uniform (0 0 0); }
 }
-""" % bottomU)
+""" % (p["gasWalls"], bottomU))
     write(case, "0/p", "volScalarField", """dimensions [0 2 -2 0 0 0 0];
 internalField uniform 0;
 boundaryField
@@ -340,7 +342,7 @@ boundaryField
     coupled         %(coupled)s;
     transient       yes;
     cellValueSourceCorrection off;
-    maxCo           1.0;
+    maxCo           1.0;%(carrier)s
     interpolationSchemes { rho.air cell; U.air %(interpU)s; mu.air cell; }
     averagingMethod %(averaging)s;
     integrationSchemes { U Euler; }
@@ -393,7 +395,8 @@ cloudFunctions
 """ % dict(p, forces=forces, injections="".join(injections),
            cloud_functions=cloud_functions,
            packing=packing_entries(p), damping=damping,
-           damping_coeffs=damping_coeffs, iso=iso, iso_coeffs=iso_coeffs))
+           damping_coeffs=damping_coeffs, iso=iso, iso_coeffs=iso_coeffs,
+           carrier="\n    carrierVelocity %s;" % p["carrierVelocity"] if p["carrierVelocity"] else ""))
 
 
 if __name__ == "__main__":

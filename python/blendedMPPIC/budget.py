@@ -15,6 +15,13 @@ over tenths of a second).
 writes a markdown table, a row a case: dp, gas, each patch and contact,
 means over the window with dp's standard error; --png OUT.png the same
 as stacked bars (who carries the weight).
+
+    python3 -m blendedMPPIC.budget --writes CASE T0 T1 [--rhoc R]
+
+a case with no momentumBudget (the CFD-DEM's): the bed's pressure drop over
+W/A from its writes in T0 <= t <= T1, through the patchAverage(name=bottom,p)
+and patchAverage(name=top,p) tables of postProcess (etc/caseFunctions
+asciiWrites makes them).
 """
 import argparse
 
@@ -94,8 +101,46 @@ def bars(cases, t0, t1, out, title=""):
     fig.savefig(out, dpi=110)
 
 
+def pressure_drop(case, t0, t1, rhoc=1.2, g=9.81, blocks=5):
+    """The bed's pressure drop from its writes in t0 <= t <= t1, gas head
+    off (the mesh's height), over its buoyant weight per area W/A (the
+    particles of the last write in the window): (W/A in Pa, mean, standard
+    error of the means of blocks, writes).  p is kinematic (DPMFoam's)."""
+    import os
+    import re
+    from blendedMPPIC import foamio
+    tb, pb, A = foamio.surface_field_value(case, "patchAverage(name=bottom,p)")
+    tt, pt, _ = foamio.surface_field_value(case, "patchAverage(name=top,p)")
+    if not np.array_equal(tb, tt):
+        raise SystemExit("%s: bottom and top p written at other times" % case)
+    w = (tb >= t0 - 1e-9) & (tb <= t1 + 1e-9)
+    if w.sum() < blocks:
+        raise SystemExit("%s: %d writes in [%g, %g], fewer than %d"
+                         % (case, w.sum(), t0, t1, blocks))
+    last = max((d for d in os.listdir(case) if re.match(r"^[0-9.eE+-]+$", d)
+                and t0 - 1e-9 <= float(d) <= t1 + 1e-9), key=float)
+    c = foamio.read_cloud(case, last, ("nParticle", "d", "rho"))
+    W = (c["mass"]*g*(1 - rhoc/c["rho"])).sum()/A
+    z = foamio.read_list(os.path.join(case, "constant", "polyMesh", "points"))[:, 2]
+    dp = (rhoc*(pb[w] - pt[w]) - rhoc*g*(z.max() - z.min()))/W
+    b = np.array([x.mean() for x in np.array_split(dp, blocks)])
+    return W, dp.mean(), b.std(ddof=1)/np.sqrt(blocks), int(w.sum())
+
+
 def main():
     import sys
+    if len(sys.argv) > 1 and sys.argv[1] == "--writes":
+        ap = argparse.ArgumentParser(prog="budget --writes")
+        ap.add_argument("case")
+        ap.add_argument("t0", type=float)
+        ap.add_argument("t1", type=float)
+        ap.add_argument("--rhoc", type=float, default=1.2)
+        a = ap.parse_args(sys.argv[2:])
+        W, m, e, n = pressure_drop(a.case, a.t0, a.t1, a.rhoc)
+        print("The bed's pressure drop, gas head off, over its buoyant weight"
+              " W/A = %.1f Pa: %.3f +- %.3f (%d writes, %g-%g s, standard"
+              " error of 5 block means)." % (W, m, e, n, a.t0, a.t1))
+        return
     if len(sys.argv) > 1 and sys.argv[1] in ("--md", "--png"):
         out, t0, t1 = sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
         cases = [a.split("=", 1) for a in sys.argv[5:]]

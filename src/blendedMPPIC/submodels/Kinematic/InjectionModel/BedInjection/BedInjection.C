@@ -426,6 +426,17 @@ Foam::scalar Foam::BedInjection<CloudType>::setNumberOfParticles
     const scalar
 )
 {
+    // v1912's InjectionModel::inject moves a new parcel over the rest of
+    // the step and the cloud then tracks it over the whole step again: the
+    // bed would move twice in its first step (the gas source 2x, age 2 dt).
+    // A bed starts at rest at t = 0, so mark its parcels as having done
+    // this step; this is the last call between checkParcelProperties,
+    // which sets stepFraction, and that move.
+    if (parcel_)
+    {
+        parcel_->stepFraction() = 1;
+        parcel_ = nullptr;
+    }
     return types_[current_].nParticle;
 }
 
@@ -445,7 +456,8 @@ Foam::BedInjection<CloudType>::BedInjection
     U0_(this->coeffDict().template lookupOrDefault<vector>("U0", Zero)),
     positions_(),
     typeOf_(),
-    current_(0)
+    current_(0),
+    parcel_(nullptr)
 {
     // v1912's InjectionModel's keywords and ours
     checkKeywords
@@ -551,6 +563,7 @@ void Foam::BedInjection<CloudType>::setProperties
     current_ = typeOf_[parcelI];
     const particleType& t = types_[current_];
 
+    parcel_ = &parcel;
     parcel.U() = U0_;
     parcel.d() = t.d;
     parcel.rho() = t.rho;

@@ -139,6 +139,10 @@ private:
         //- Type index of the parcel being injected (for nParticle)
         label current_;
 
+        //- The parcel being injected, between setProperties and
+        //  setNumberOfParticles (see there)
+        typename CloudType::parcelType* parcel_;
+
 
     // Private Member Functions
 

@@ -103,7 +103,7 @@ Foam::PackingModels::BoundedImplicit<CloudType>::BoundedImplicit
         readChoice
         (
             coeffs_, "densityAverage", densityNames, "a density average",
-            density::mass
+            density::volume
         )
      == density::volume
     ),

@@ -39,13 +39,14 @@ Description
       local mean particle velocity, and zero where they have opposite
       signs.  Beware: it also stops a correction that un-packs a cell whose
       parcels move with its mean.
-    - densityAverage (default mass): the density that turns the stress
+    - densityAverage (default volume): the density that turns the stress
       gradient into the correction.  v1912 divides tau' by rhoAverage, the
       mass-weighted density sum(m rho)/sum(m); the solids' momentum per
       volume is sum(m)/V, so the density the correction needs is
       sum(m)/sum(V) (volume).  Equal for one material; for 50/50 by volume
       glass/iron (2500/7800) mass is 26 % above volume, so v1912's
-      correction is 21 % weaker than the stress asks.
+      correction is 21 % weaker than the stress asks.  v1912's own
+      (mass) is kept in its implicit model, not here.
     The stress is the particleStressModel's: boundedHarrisCrighton keeps
     dTau/dTheta finite past close pack.  With wallImpulse off,
     maxCorrectionCo 0, densityAverage mass and no limiting method, the
@@ -85,7 +86,7 @@ Usage
 
         wallImpulse     on;             // keep wall rebounds (default on)
         maxCorrectionCo 0.5;            // [0, 1], 0: off (default 0.5)
-        densityAverage  volume;         // mass (v1912's, default) | volume
+        densityAverage  volume;         // volume (default) | mass (v1912's)
         correctionLimitingMethod        // optional (default none)
         {
             type        relative;       // noCorrectionLimiting | absolute
