@@ -7,7 +7,8 @@ The bed pressure drop dp = <p>_bottom - <p>_top (patch area averages of the
 function objects pBottom, pTop) minus the gas' own hydrostatic head, averaged
 over the second half of each stage [t0, t1] at superficial velocity U,
 against the buoyant weight of the bed per area, W/A = sum_k m_k g (1 -
-rho_g/rho_k) / A (masses from the segregation table, densities from the
+rho_g/rho_k) / A (masses from the segregation table, or from the first
+write's cloud where there is none, densities from the
 solver log, A the bottom patch area; p times rho_g where the case's p is
 kinematic, as v1912's MPPICFoam's).  The fluidized plateau is dp at the first,
 highest velocity; U_mf is where the packed branch (the stages with dp below
@@ -42,8 +43,15 @@ def main():
     rhos = [float(x) for x in re.findall(r"typeId \d+, \d+ parcels of .*?rho = (\S+) kg/m3", text)]
     tp = open(os.path.join(case, "constant", "transportProperties")).read()
     rhog = float(re.search(r"rho\.\w+\s+([0-9.eE+-]+)\s*;", tp).group(1))
-    S = sd.segregation(case)
-    masses = S[0, 5::3]
+    try:
+        masses = sd.segregation(case)[0, 5::3]
+    except SystemExit:
+        # a case without the segregation table (one type): the masses of
+        # the first write's cloud, by type
+        first = min((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d)
+                     and os.path.isdir(os.path.join(case, d, "lagrangian"))), key=float)
+        c = foamio.read_cloud(case, first)
+        masses = np.array([c["mass"][c["typeId"] == k].sum() for k in np.unique(c["typeId"])])
     if len(masses) != len(rhos) or area is None:
         raise SystemExit("defluidize.py: %d types in the table, %d densities in the log, area %s"
                          % (len(masses), len(rhos), area))
