@@ -47,8 +47,7 @@ def window(case, t0=0.0, t1=np.inf, name="momentumBudget", blocks=10):
                          % (case, w.sum(), t0, t1, blocks))
     out = {}
     for i, n in enumerate(names[1:], 1):
-        b = np.array([x.mean() for x in np.array_split(a[w, i], blocks)])
-        out[n] = (a[w, i].mean(), b.std(ddof=1)/np.sqrt(blocks))
+        out[n] = segregationData.block_mean(a[w, i], blocks)
     return out
 
 
@@ -107,7 +106,6 @@ def pressure_drop(case, t0, t1, rhoc=1.2, g=9.81, blocks=5):
     particles of the last write in the window): (W/A in Pa, mean, standard
     error of the means of blocks, writes).  p is kinematic (DPMFoam's)."""
     import os
-    import re
     from blendedMPPIC import foamio
     tb, pb, A = foamio.surface_field_value(case, "patchAverage(name=bottom,p)")
     tt, pt, _ = foamio.surface_field_value(case, "patchAverage(name=top,p)")
@@ -117,14 +115,11 @@ def pressure_drop(case, t0, t1, rhoc=1.2, g=9.81, blocks=5):
     if w.sum() < blocks:
         raise SystemExit("%s: %d writes in [%g, %g], fewer than %d"
                          % (case, w.sum(), t0, t1, blocks))
-    last = max((d for d in os.listdir(case) if re.match(r"^[0-9.eE+-]+$", d)
-                and t0 - 1e-9 <= float(d) <= t1 + 1e-9), key=float)
-    c = foamio.read_cloud(case, last, ("nParticle", "d", "rho"))
+    c = foamio.read_cloud(case, foamio.cloud_times(case, t0, t1)[-1], ("nParticle", "d", "rho"))
     W = (c["mass"]*g*(1 - rhoc/c["rho"])).sum()/A
     z = foamio.read_list(os.path.join(case, "constant", "polyMesh", "points"))[:, 2]
     dp = (rhoc*(pb[w] - pt[w]) - rhoc*g*(z.max() - z.min()))/W
-    b = np.array([x.mean() for x in np.array_split(dp, blocks)])
-    return W, dp.mean(), b.std(ddof=1)/np.sqrt(blocks), int(w.sum())
+    return (W,) + segregationData.block_mean(dp, blocks) + (int(w.sum()),)
 
 
 def main():

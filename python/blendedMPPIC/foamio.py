@@ -77,6 +77,15 @@ def read_internal(path, ncells=None):
     return _parse_list(rest)
 
 
+def cloud_times(case, t0=-np.inf, t1=np.inf, cloud="kinematicCloud"):
+    """The names of a case's time folders in t0 <= t <= t1 that hold the
+    cloud, in time order."""
+    return sorted((d for d in os.listdir(case)
+                   if re.match(r"^[0-9.eE+-]+$", d) and t0 - 1e-9 <= float(d) <= t1 + 1e-9
+                   and os.path.isdir(os.path.join(case, d, "lagrangian", cloud))),
+                  key=float)
+
+
 def read_cloud(case, time, fields=("typeId", "nParticle", "d", "rho", "U"),
                cloud="kinematicCloud"):
     """Parcel fields of a cloud at one time as a dict of arrays; typeId as

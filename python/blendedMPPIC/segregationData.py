@@ -71,6 +71,14 @@ def demTables(demDir):
     return sorted(runs)
 
 
+def block_mean(x, blocks):
+    """The mean of a time series and its standard error from the means of
+    blocks consecutive blocks (the rows are correlated, so their own
+    scatter overstates how well the mean is known)."""
+    b = np.array([y.mean() for y in np.array_split(np.asarray(x), blocks)])
+    return np.mean(x), b.std(ddof=1)/np.sqrt(blocks)
+
+
 def blockMean(case, t0, t1=None, nBlocks=5, cloud="kinematicCloud"):
     """M over [t0, t1] (t1 default: the last row) and the standard error of
     that mean from nBlocks block means (M is correlated row to row, so the
@@ -81,8 +89,7 @@ def blockMean(case, t0, t1=None, nBlocks=5, cloud="kinematicCloud"):
     m = S[(S[:, 0] >= t0 - 1e-9) & (S[:, 0] <= t1 + 1e-9), 2]
     if m.size < 2*nBlocks:
         return None
-    b = np.array([x.mean() for x in np.array_split(m, nBlocks)])
-    return m.mean(), b.std(ddof=1)/np.sqrt(nBlocks)
+    return block_mean(m, nBlocks)
 
 
 def layers(case, cloud="kinematicCloud"):

@@ -32,10 +32,7 @@ def cells_of(case, t, cloud):
 
 
 def stats(case, t0, t1, jetsam=1, fluid="air", cloud="kinematicCloud"):
-    times = sorted((d for d in os.listdir(case)
-                    if re.match(r"^[0-9.eE+-]+$", d) and t0 - 1e-9 <= float(d) <= t1 + 1e-9
-                    and os.path.isdir(os.path.join(case, d, "lagrangian", cloud))),
-                   key=float)
+    times = foamio.cloud_times(case, t0, t1, cloud)
     if not times:
         raise SystemExit("%s: no writes with a cloud in [%g, %g]" % (case, t0, t1))
     nb = len(EDGES) - 1

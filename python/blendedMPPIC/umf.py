@@ -78,10 +78,17 @@ def main():
     a.add_argument("--alphac", type=float, default=0.41)
     a.add_argument("--type", action="append", required=True,
                    help="d:rho:volumeShare")
+    a.add_argument("--value", action="store_true",
+                   help="print only the U_mf (m/s): the type's for one type, else the mixture's")
     o = a.parse_args()
     types = [tuple(float(x) for x in t.split(":")) for t in o.type]
     s = sum(w for _, _, w in types)
     types = [(d, r, w/s) for d, r, w in types]
+    if o.value:
+        d, r, _ = types[0]
+        print("%.4g" % (umf(d, r, o.drag, o.alphac, o.rhoc, o.mu) if len(types) == 1
+                        else umfMix(types, o.drag, o.alphac, o.rhoc, o.mu)))
+        return
     for d, r, w in types:
         print("type d = %g m, rho = %g kg/m3: U_mf = %.4g m/s"
               % (d, r, umf(d, r, o.drag, o.alphac, o.rhoc, o.mu)))

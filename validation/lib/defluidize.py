@@ -48,9 +48,7 @@ def main():
     except SystemExit:
         # a case without the segregation table (one type): the masses of
         # the first write's cloud, by type
-        first = min((d for d in os.listdir(case) if re.match(r"^[0-9.]+$", d)
-                     and os.path.isdir(os.path.join(case, d, "lagrangian"))), key=float)
-        c = foamio.read_cloud(case, first)
+        c = foamio.read_cloud(case, foamio.cloud_times(case)[0])
         masses = np.array([c["mass"][c["typeId"] == k].sum() for k in np.unique(c["typeId"])])
     if len(masses) != len(rhos) or area is None:
         raise SystemExit("defluidize.py: %d types in the table, %d densities in the log, area %s"

@@ -24,6 +24,7 @@ import sys
 import numpy as np
 
 import compareRuns as cr
+from blendedMPPIC import segregationData
 
 
 def read(path):
@@ -83,8 +84,7 @@ def blockError(S, t0, t1, n=5):
     M = S[w, 2]
     if len(M) < 2*n:
         return np.nan
-    means = [b.mean() for b in np.array_split(M, n)]
-    return np.std(means, ddof=1)/np.sqrt(n)
+    return segregationData.block_mean(M, n)[1]
 
 
 def front(xs, ys):

@@ -145,13 +145,14 @@ void Foam::checkKeywords
         bool known = allowed.found(key);
         for (const word& a : allowed)
         {
-            // "*Coeffs": any keyword that ends in "Coeffs"
-            if (!known && a.size() > 1 && a[0] == '*')
+            if (known)
             {
-                const word tail(a.substr(1));
-                known =
-                    key.size() > tail.size()
-                 && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
+                break;
+            }
+            // "*Coeffs": any keyword that ends in "Coeffs"
+            if (a.size() > 1 && a[0] == '*')
+            {
+                known = key.size() > a.size() - 1 && key.ends_with(a.substr(1));
             }
         }
         if (!known)

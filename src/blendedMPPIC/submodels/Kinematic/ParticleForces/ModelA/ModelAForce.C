@@ -28,7 +28,7 @@ namespace
 
 bool isDragName(const word& name)
 {
-    return name.size() > 4 && name.compare(name.size() - 4, 4, "Drag") == 0;
+    return name.size() > 4 && name.ends_with("Drag");
 }
 
 // Laws of a particle alone: with no suspension in them, alpha_c times
