@@ -362,6 +362,222 @@ setSize
 
 
 template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::gather
+(
+    const scalar dt
+)
+{
+    typedef typename CloudType::parcelType parcelType;
+
+    CloudType& cloud = this->owner();
+    const bool drag = needsDrag();
+
+    parcelArrays& w = work_;
+    w.setSize(cloud.size(), drag, scheme_ == scheme::implicit, faceLimit_);
+
+    scalarField& theta = theta_.primitiveFieldRef();
+    theta = Zero;
+
+    // The increment of each parcel over the step that is blended: the
+    // forces (linear track).  The damping correction (already applied by
+    // the damping passes) and the inner model's contact correction (with
+    // the averages of this pass) act on each parcel as their models make
+    // them.  Damping relaxes a parcel towards the local mean velocity: its
+    // cell average is about zero, so blending it would switch it off where
+    // phi = 1 and leave the relative velocities there undamped (a settled
+    // binary sediment then kept velocity fluctuations of 2 cm/s and
+    // re-mixed, in a trial of that blend).  The contact correction carries
+    // the sub-cell structure that keeps a bed from over-packing (the
+    // implicit model's normal flux blended with the position in the cell),
+    // which a cell average destroys, and the implicit model's is the same
+    // for all particles at a location already (blending it too let a packed
+    // bed over-pack to theta = 1.4 and fail within 500 steps).
+    // One pass over the cloud (a linked list: each pass is a cache miss
+    // per parcel) gathers all that the later stages need.
+    label i = 0;
+    for (parcelType& p : cloud)
+    {
+        w.cell[i] = p.cell();
+        w.mass[i] = p.nParticle()*p.mass();
+        w.inner[i] = inner_->velocityCorrection(p, dt);
+        w.dU[i] = p.dUForce();
+        const scalar vol = p.nParticle()*p.volume();
+        theta[w.cell[i]] += vol;
+        if (faceLimit_)
+        {
+            w.x[i] = p.position();
+            w.vol[i] = vol;
+        }
+        if (drag)
+        {
+            w.DDt[i] = p.DDt();
+            w.U[i] = p.U();
+        }
+        ++i;
+    }
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::packing()
+{
+    // theta_ holds each cell's particle volume (gather)
+    theta_.primitiveFieldRef() /= this->owner().mesh().V();
+    theta_.correctBoundaryConditions();
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::weight()
+{
+    phi_.primitiveFieldRef() = blending_->value(theta_.primitiveField());
+    phi_.correctBoundaryConditions();
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::blend()
+{
+    CloudType& cloud = this->owner();
+    const label nCells = cloud.mesh().nCells();
+    const scalarField& phi = phi_.primitiveField();
+    parcelArrays& w = work_;
+
+    if (scheme_ == scheme::split)
+    {
+        BAM::splitCorrection(nCells, w.cell, w.mass, w.dU, phi, w.corr);
+        return;
+    }
+
+    // The stock velocity U1 before the contact correction written as
+    // an Euler implicit step u1 = (u0 + dUA)/(1 + DDt) with the
+    // recorded DDt: the correction is then exactly zero where phi = 0.
+    // u0 = U1 - dUForce holds the damping correction: damping counts
+    // as applied before the blended drag step
+    forAll(w.cell, i)
+    {
+        w.u0[i] = w.U[i] - w.dU[i];
+        w.dUA[i] = w.dU[i] + w.DDt[i]*w.U[i];
+    }
+
+    // u1 into corr, then the correction from it
+    BAM::implicitVelocity
+    (
+        nCells, w.cell, w.mass, w.DDt, w.dUA, w.u0, phi, w.corr
+    );
+    forAll(w.corr, i)
+    {
+        w.corr[i] -= (w.u0[i] + w.dUA[i])/(1 + w.DDt[i]);
+    }
+
+    // The particles' drag impulse changed: the gas gets the opposite
+    if (cloud.solution().coupled())
+    {
+        vectorField& UTrans = cloud.UTrans().field();
+        forAll(w.corr, i)
+        {
+            UTrans[w.cell[i]] -= w.mass[i]*w.corr[i];
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::dampPacked()
+{
+    parcelArrays& w = work_;
+
+    // Relative to the cell's mean velocity after the blend
+    forAll(w.U, i)
+    {
+        w.U[i] += w.corr[i];
+    }
+    BAM::packedDamping
+    (
+        this->owner().mesh().nCells(), w.cell, w.mass, w.DDt, w.U,
+        phi_.primitiveField(), w.corr
+    );
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::limitFaces
+(
+    const scalar dt
+)
+{
+    typedef typename CloudType::parcelType parcelType;
+
+    CloudType& cloud = this->owner();
+    const fvMesh& mesh = cloud.mesh();
+    const label nCells = mesh.nCells();
+    parcelArrays& w = work_;
+
+    // The blend's part of the correction moves a cell as a whole
+    const List<vector> Ubulk(BAM::cellMean(nCells, w.cell, w.mass, w.corr));
+
+    // inner keeps the whole correction: what the limit takes from the
+    // parcels it holds back goes to their cell's parcels (below)
+    forAll(w.corr, i)
+    {
+        w.corr[i] += w.inner[i];
+        w.inner[i] = w.corr[i];
+    }
+    const word name(cloud.name() + ":phiCorrect");
+    if (!mesh.foundObject<surfaceScalarField>(name))
+    {
+        FatalErrorInFunction
+            << "faceCrossingLimit: the inner implicit model's " << name
+            << " is not on the mesh" << exit(FatalError);
+    }
+    const label nHeld = limitFaceCrossing
+    (
+        mesh, w.cell, w.x, w.vol, theta_.primitiveField(),
+        mesh.lookupObject<surfaceScalarField>(name), Ubulk, dt, w.corr
+    );
+
+    // The held parcels stop at the face as against a packed wall: their
+    // outward velocity goes to the parcels of their cell, mass weighted,
+    // as a velocity increment after the move (dUHeld), so that the limit
+    // keeps each cell's particle momentum, and the gas coupling corrected
+    // by blend() stays right.  Taking it from the velocities instead (the
+    // limit's first form) took momentum out of the particles without a
+    // counterpart; keeping it in the held parcels' own velocities
+    // (displacement-only) let them cross the next step and failed A3
+    // (0.215 against 0.077)
+    forAll(w.corr, i)
+    {
+        w.inner[i] -= w.corr[i];
+    }
+    const List<vector> held(BAM::cellMean(nCells, w.cell, w.mass, w.inner));
+    label i = 0;
+    for (parcelType& p : cloud)
+    {
+        p.dUHeld() = held[w.cell[i]];
+        w.inner[i] = Zero;
+        ++i;
+    }
+    Info<< "    Blended acceleration: face crossing limit held back "
+        << returnReduce(nHeld, sumOp<label>()) << " parcels" << endl;
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::scatter()
+{
+    typedef typename CloudType::parcelType parcelType;
+
+    const parcelArrays& w = work_;
+    label i = 0;
+    for (parcelType& p : this->owner())
+    {
+        p.UCorrect() = w.inner[i] + w.corr[i];
+        ++i;
+    }
+}
+
+
+template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
 (
     const bool store
@@ -386,176 +602,27 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
         return;
     }
 
-    CloudType& cloud = this->owner();
-    const fvMesh& mesh = cloud.mesh();
-    const scalar dt = cloud.db().time().deltaTValue();
-    const label n = cloud.size();
-    const label nCells = mesh.nCells();
-    const bool implicit = (scheme_ == scheme::implicit);
-    const bool drag = needsDrag();
+    const scalar dt = this->owner().db().time().deltaTValue();
 
-    parcelArrays& w = work_;
-    w.setSize(n, drag, implicit, faceLimit_);
-
-    scalarField& theta = theta_.primitiveFieldRef();
-    theta = Zero;
-
-    // The increment of each parcel over the step that is blended: the
-    // forces (linear track).  The damping correction (already applied by
-    // the damping passes) and the inner model's contact correction (with
-    // the averages of this pass) act on each parcel as their models make
-    // them.  Damping relaxes a parcel towards the local mean velocity: its
-    // cell average is about zero, so blending it would switch it off where
-    // phi = 1 and leave the relative velocities there undamped (a settled
-    // binary sediment then kept velocity fluctuations of 2 cm/s and
-    // re-mixed, in a trial of that blend).  The contact correction carries
-    // the sub-cell structure that keeps a bed from over-packing (the
-    // implicit model's normal flux blended with the position in the cell),
-    // which a cell average destroys, and the implicit model's is the same
-    // for all particles at a location already (blending it too let a packed
-    // bed over-pack to theta = 1.4 and fail within 500 steps).
-    // One pass over the cloud (a linked list: each pass is a cache miss
-    // per parcel) gathers all that the schemes need.
-    label i = 0;
-    for (parcelType& p : cloud)
-    {
-        w.cell[i] = p.cell();
-        w.mass[i] = p.nParticle()*p.mass();
-        w.inner[i] = inner_->velocityCorrection(p, dt);
-        w.dU[i] = p.dUForce();
-        const scalar vol = p.nParticle()*p.volume();
-        theta[w.cell[i]] += vol;
-        if (faceLimit_)
-        {
-            w.x[i] = p.position();
-            w.vol[i] = vol;
-        }
-        if (drag)
-        {
-            w.DDt[i] = p.DDt();
-            w.U[i] = p.U();
-        }
-        ++i;
-    }
-    theta /= mesh.V();
-    theta_.correctBoundaryConditions();
-
-    phi_.primitiveFieldRef() = blending_->value(theta);
-    phi_.correctBoundaryConditions();
-    const scalarField& phi = phi_.primitiveField();
-
-    if (!implicit)
-    {
-        BAM::splitCorrection(nCells, w.cell, w.mass, w.dU, phi, w.corr);
-    }
-    else
-    {
-        // The stock velocity U1 before the contact correction written as
-        // an Euler implicit step u1 = (u0 + dUA)/(1 + DDt) with the
-        // recorded DDt: the correction is then exactly zero where phi = 0.
-        // u0 = U1 - dUForce holds the damping correction: damping counts
-        // as applied before the blended drag step
-        forAll(w.cell, i)
-        {
-            w.u0[i] = w.U[i] - w.dU[i];
-            w.dUA[i] = w.dU[i] + w.DDt[i]*w.U[i];
-        }
-
-        // u1 into corr, then the correction from it
-        BAM::implicitVelocity
-        (
-            nCells, w.cell, w.mass, w.DDt, w.dUA, w.u0, phi, w.corr
-        );
-        forAll(w.corr, i)
-        {
-            w.corr[i] -= (w.u0[i] + w.dUA[i])/(1 + w.DDt[i]);
-        }
-
-        // The particles' drag impulse changed: the gas gets the opposite
-        if (cloud.solution().coupled())
-        {
-            vectorField& UTrans = cloud.UTrans().field();
-            forAll(w.corr, i)
-            {
-                UTrans[w.cell[i]] -= w.mass[i]*w.corr[i];
-            }
-        }
-    }
-
+    gather(dt);
+    packing();
+    weight();
+    blend();
     if (packedDamping_)
     {
-        // Relative to the cell's mean velocity after the blend
-        forAll(w.U, i)
-        {
-            w.U[i] += w.corr[i];
-        }
-        BAM::packedDamping(nCells, w.cell, w.mass, w.DDt, w.U, phi, w.corr);
+        dampPacked();
     }
-
     if (faceLimit_)
     {
-        // The blend's part of the correction moves a cell as a whole
-        const List<vector> Ubulk
-        (
-            BAM::cellMean(nCells, w.cell, w.mass, w.corr)
-        );
-        // inner keeps the whole correction: what the limit takes from the
-        // parcels it holds back goes to their cell's parcels (below)
-        forAll(w.corr, i)
-        {
-            w.corr[i] += w.inner[i];
-            w.inner[i] = w.corr[i];
-        }
-        const word name(cloud.name() + ":phiCorrect");
-        if (!mesh.foundObject<surfaceScalarField>(name))
-        {
-            FatalErrorInFunction
-                << "faceCrossingLimit: the inner implicit model's " << name
-                << " is not on the mesh" << exit(FatalError);
-        }
-        const label nHeld = limitFaceCrossing
-        (
-            mesh, w.cell, w.x, w.vol, theta,
-            mesh.lookupObject<surfaceScalarField>(name), Ubulk, dt, w.corr
-        );
-        // The held parcels stop at the face as against a packed wall: their
-        // outward velocity goes to the parcels of their cell, mass
-        // weighted, as a velocity increment after the move (dUHeld), so
-        // that the limit keeps each cell's particle momentum, and the gas
-        // coupling corrected above from it stays right.  Taking it from
-        // the velocities instead (the limit's first form) took momentum out
-        // of the particles without a counterpart; keeping it in the held
-        // parcels' own velocities (displacement-only) let them cross the
-        // next step and failed A3 (0.215 against 0.077)
-        forAll(w.corr, i)
-        {
-            w.inner[i] -= w.corr[i];
-        }
-        const List<vector> held(BAM::cellMean(nCells, w.cell, w.mass, w.inner));
-        i = 0;
-        for (parcelType& p : cloud)
-        {
-            p.dUHeld() = held[w.cell[i]];
-            w.inner[i] = Zero;
-            ++i;
-        }
-        Info<< "    Blended acceleration: face crossing limit held back "
-            << returnReduce(nHeld, sumOp<label>()) << " parcels" << endl;
+        limitFaces(dt);
     }
-
-    i = 0;
-    for (parcelType& p : cloud)
-    {
-        p.UCorrect() = w.inner[i] + w.corr[i];
-        ++i;
-    }
+    scatter();
 
     if (debug)
     {
-        checkMomentum(w.cell, w.mass, w.dU, w.corr);
+        checkMomentum(work_.cell, work_.mass, work_.dU, work_.corr);
     }
-
-    report(w.cell, w.mass);
+    report(work_.cell, work_.mass);
 }
 
 

@@ -259,6 +259,35 @@ private:
             return scheme_ == scheme::implicit || packedDamping_;
         }
 
+        // The stages of cacheFields(true), in this order; each reads
+        // what the ones before it left in work_, theta_ and phi_
+
+            //- One pass over the cloud: each parcel's cell, mass, forces'
+            //  increment and inner correction (work_), and each cell's
+            //  particle volume (theta_)
+            void gather(const scalar dt);
+
+            //- The packing phi is a function of: theta_, the cell's
+            //  particle volume fraction
+            void packing();
+
+            //- The blending weight of each cell: phi_ = phi(theta_)
+            void weight();
+
+            //- The blend's correction of each parcel (work_.corr), split
+            //  or implicit; implicit gives the gas the change of the drag
+            //  impulse
+            void blend();
+
+            //- packedDamping: relative velocities where phi = 1
+            void dampPacked();
+
+            //- faceCrossingLimit: the correction's volume across each face
+            void limitFaces(const scalar dt);
+
+            //- Each parcel's correction into its UCorrect
+            void scatter();
+
         //- The IOobject of the output field <cloud>:<name>, written at
         //  write times
         static IOobject outputIO(const CloudType& owner, const word& name);
