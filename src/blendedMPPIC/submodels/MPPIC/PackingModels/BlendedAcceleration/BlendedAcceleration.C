@@ -22,6 +22,7 @@ License
 #include "faceCrossingLimit.H"
 #include "surfaceFields.H"
 #include "zeroGradientFvPatchFields.H"
+#include "stockInner.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,14 +46,16 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
     const dictionary& coeffs
 )
 {
-    // The stock contact-stress models; none would make BAM a pure blend of
-    // drag and gravity, which is allowed but then says so.  Not v1912's
-    // explicit model: it corrects a parcel only when it moves towards
-    // denser packing relative to the local mean, and the blend takes those
-    // relative velocities away, so a packed bed over-packs (cell volume
-    // fraction 0.78-0.92 against close pack 0.65 in all five variants of
-    // the stability corner explicitInner, dt down to a quarter included)
-    static const wordList allowed({"implicit", "boundedImplicit", "none"});
+    // Any packing model with the inner interface (innerPackingModel), and
+    // the v1912 ones stockInner answers for; none makes BAM a pure blend of
+    // drag and gravity.  Refused by name, before they are built: this
+    // model itself, and v1912's explicit model, which corrects a parcel
+    // only when it moves towards denser packing relative to the local
+    // mean: the blend takes those relative velocities away, so a packed
+    // bed over-packs (cell volume fraction 0.78-0.92 against close pack
+    // 0.65 in all five variants of the stability corner explicitInner, dt
+    // down to a quarter included)
+    const string allowed(stockInner::allowed());
 
     if (!coeffs.found("packingModel"))
     {
@@ -69,10 +72,10 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
             << " is not an allowed inner packing model: the blend removes the"
             << " relative velocities its correction acts on, and a packed bed"
             << " over-packs (validation/stability, corner explicitInner); allowed "
-            << allowed << " (implicit: v1912's implicitCoeffs)"
+            << allowed << "; implicit: v1912's implicitCoeffs"
             << exit(FatalIOError);
     }
-    if (!allowed.found(type))
+    if (type == typeName)
     {
         FatalIOErrorInFunction(coeffs)
             << setprecision(6) << "packingModel " << type << " in " << coeffs.name()
@@ -80,26 +83,6 @@ Foam::word Foam::PackingModels::BlendedAcceleration<CloudType>::innerType
             << exit(FatalIOError);
     }
     return type;
-}
-
-
-template<class CloudType>
-bool Foam::PackingModels::BlendedAcceleration<CloudType>::readFaceLimit
-(
-    const dictionary& coeffs
-)
-{
-    const bool on = Foam::readSwitch(coeffs, "faceCrossingLimit");
-    const word inner(on ? innerType(coeffs) : word::null);
-    if (on && inner != "implicit" && inner != "boundedImplicit")
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "faceCrossingLimit on in " << coeffs.name()
-            << " needs the face fluxes of the inner packingModel implicit"
-            << " or boundedImplicit,"
-            << " not " << inner << exit(FatalIOError);
-    }
-    return on;
 }
 
 
@@ -117,46 +100,60 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::newInner
 
 
 template<class CloudType>
-Foam::scalar Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked
-(
-    const dictionary& coeffs
-)
+Foam::autoPtr<Foam::innerPackingModel>
+Foam::PackingModels::BlendedAcceleration<CloudType>::newStockInner() const
 {
-    const word type(innerType(coeffs));
-    const word name(type + "Coeffs");
-    const dictionary* psm =
-        coeffs.isDict(name)
-      ? coeffs.subDict(name).subDictPtr("particleStressModel")
-      : nullptr;
-
-    if (psm == nullptr || !psm->found("alphaPacked"))
+    if (dynamic_cast<const innerPackingModel*>(&inner_()))
     {
-        if (type == "none" && coeffs.found("alphaPacked"))
-        {
-            return coeffs.get<scalar>("alphaPacked");
-        }
-        FatalIOErrorInFunction(coeffs)
-            << setprecision(6) << "missing keyword 'alphaPacked' (close pack,"
-            << " in (0, 1)): give it in "
-            << (
-                   type == "none"
-                 ? coeffs.name() + " (inner packingModel none)"
-                 : coeffs.name() + "." + name + ".particleStressModel"
-               )
-            << exit(FatalIOError);
+        return nullptr;
     }
-    const scalar inner = psm->get<scalar>("alphaPacked");
-    if (coeffs.found("alphaPacked"))
+    const word type(coeffs_.get<word>("packingModel"));
+    if (!stockInner::types().found(type))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << setprecision(6) << "packingModel " << type << " in " << coeffs_.name()
+            << " is not an allowed inner packing model; allowed "
+            << stockInner::allowed() << exit(FatalIOError);
+    }
+    return autoPtr<innerPackingModel>
+    (
+        new stockInner(type, coeffs_, this->owner().mesh(), this->owner().name())
+    );
+}
+
+
+template<class CloudType>
+const Foam::innerPackingModel&
+Foam::PackingModels::BlendedAcceleration<CloudType>::innerModel() const
+{
+    return
+        stock_.valid()
+      ? stock_()
+      : dynamic_cast<const innerPackingModel&>(inner_());
+}
+
+
+template<class CloudType>
+Foam::scalar
+Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked() const
+{
+    const scalar inner = innerModel().alphaPacked();
+    if
+    (
+        coeffs_.found("alphaPacked")
+     && coeffs_.get<word>("packingModel") != "none"
+    )
     {
         // One close pack for the stress and for phi: a second one would be
         // ignored without a word
-        FatalIOErrorInFunction(coeffs)
+        FatalIOErrorInFunction(coeffs_)
             << setprecision(6) << "alphaPacked "
-            << coeffs.get<scalar>("alphaPacked") << " in " << coeffs.name()
+            << coeffs_.get<scalar>("alphaPacked") << " in " << coeffs_.name()
             << " is given beside the inner model's close pack, alphaPacked "
-            << inner << " in " << psm->name() << ": give it once, in the"
-            << " inner model (alphaPacked in " << coeffs.name()
-            << " is for the inner packingModel none)" << exit(FatalIOError);
+            << inner << " (packingModel " << coeffs_.get<word>("packingModel")
+            << "): give it once, in the inner model (alphaPacked in "
+            << coeffs_.name() << " is for the inner packingModel none)"
+            << exit(FatalIOError);
     }
     return inner;
 }
@@ -260,8 +257,9 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         readChoice(coeffs_, "scheme", schemeNames, "a blended acceleration scheme")
     ),
     packedDamping_(Foam::readSwitch(coeffs_, "packedDamping")),
-    faceLimit_(readFaceLimit(coeffs_)),
+    faceLimit_(Foam::readSwitch(coeffs_, "faceCrossingLimit")),
     inner_(newInner(coeffs_, owner)),
+    stock_(newStockInner()),
     innerWallImpulse_(parcelRequests::of(inner_()).keepWallImpulse()),
     blending_(),
     theta_
@@ -289,6 +287,15 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         "packingModel " + typeName
     );
 
+    if (faceLimit_ && !innerModel().hasCorrectionFlux())
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "faceCrossingLimit on in " << coeffs_.name()
+            << " needs the face fluxes of an inner packing model that has"
+            << " them (implicit, boundedImplicit), not "
+            << coeffs_.get<word>("packingModel") << exit(FatalIOError);
+    }
+
     blending_ =
         BlendingFunction::New
         (
@@ -297,7 +304,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
                 coeffs_, "blendingFunction",
                 "(type linear | smoothStep | power | table)"
             ),
-            alphaPacked(coeffs_)
+            alphaPacked()
         );
 
     Info<< "    Blended acceleration: scheme " << schemeNames[scheme_]
@@ -523,17 +530,10 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::limitFaces
         w.corr[i] += w.inner[i];
         w.inner[i] = w.corr[i];
     }
-    const word name(cloud.name() + ":phiCorrect");
-    if (!mesh.foundObject<surfaceScalarField>(name))
-    {
-        FatalErrorInFunction
-            << "faceCrossingLimit: the inner implicit model's " << name
-            << " is not on the mesh" << exit(FatalError);
-    }
     const label nHeld = limitFaceCrossing
     (
         mesh, w.cell, w.x, w.vol, theta_.primitiveField(),
-        mesh.lookupObject<surfaceScalarField>(name), Ubulk, dt, w.corr
+        innerModel().correctionFlux(), Ubulk, dt, w.corr
     );
 
     // The held parcels stop at the face as against a packed wall: their

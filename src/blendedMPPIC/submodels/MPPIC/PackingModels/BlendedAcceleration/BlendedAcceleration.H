@@ -150,6 +150,7 @@ SourceFiles
 #include "Enum.H"
 #include "DynamicList.H"
 #include "parcelRequests.H"
+#include "innerPackingModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -199,6 +200,10 @@ private:
         //- The inner packing model (contact stress)
         autoPtr<PackingModel<CloudType>> inner_;
 
+        //- What a v1912 inner model cannot answer itself (stockInner);
+        //  empty when the inner model has the inner interface
+        autoPtr<innerPackingModel> stock_;
+
         //- The inner model's keepWallImpulse, asked once
         const bool innerWallImpulse_;
 
@@ -236,7 +241,8 @@ private:
 
     // Private Member Functions
 
-        //- Inner model's type after checking it
+        //- Inner model's type, refused before it is built if it cannot
+        //  be one (explicit, this model)
         static word innerType(const dictionary& coeffs);
 
         //- The inner packing model
@@ -246,11 +252,15 @@ private:
             CloudType& owner
         );
 
-        //- Close pack of the inner model's particle stress model
-        static scalar alphaPacked(const dictionary& coeffs);
+        //- stockInner for a v1912 inner model, null for one with the
+        //  inner interface, FatalIOError for any other
+        autoPtr<innerPackingModel> newStockInner() const;
 
-        //- faceCrossingLimit, refused without the inner implicit model
-        static bool readFaceLimit(const dictionary& coeffs);
+        //- What BAM asks of its inner model (innerPackingModel)
+        const innerPackingModel& innerModel() const;
+
+        //- Close pack of the inner model's particle stress, the top of phi
+        scalar alphaPacked() const;
 
         //- The implicit scheme and the packed damping need each parcel's
         //  drag coefficient over the step (recorded in the linear track)

@@ -247,4 +247,32 @@ Foam::PackingModels::BoundedImplicit<CloudType>::velocityCorrection
 }
 
 
+template<class CloudType>
+Foam::scalar
+Foam::PackingModels::BoundedImplicit<CloudType>::alphaPacked() const
+{
+    // Read by v1912's particle stress model, which requires it
+    return coeffs_.subDict("particleStressModel").get<scalar>("alphaPacked");
+}
+
+
+template<class CloudType>
+const Foam::surfaceScalarField&
+Foam::PackingModels::BoundedImplicit<CloudType>::correctionFlux() const
+{
+    // The name v1912's implicit model registers its alpha equation's
+    // correction flux under
+    const word name(this->owner().name() + ":phiCorrect");
+    const fvMesh& mesh = this->owner().mesh();
+    if (!mesh.foundObject<surfaceScalarField>(name))
+    {
+        FatalErrorInFunction
+            << "the implicit model's face flux " << name
+            << " is not on the mesh (before its first cacheFields?)"
+            << exit(FatalError);
+    }
+    return mesh.lookupObject<surfaceScalarField>(name);
+}
+
+
 // ************************************************************************* //

@@ -107,6 +107,7 @@ SourceFiles
 #include "CorrectionLimitingMethod.H"
 #include "AveragingMethod.H"
 #include "parcelRequests.H"
+#include "innerPackingModel.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -124,7 +125,8 @@ template<class CloudType>
 class BoundedImplicit
 :
     public PackingModel<CloudType>,
-    public parcelRequests
+    public parcelRequests,
+    public innerPackingModel
 {
     // Private data
 
@@ -213,6 +215,18 @@ public:
         {
             return wallImpulse_;
         }
+
+        //- Close pack of its particle stress model
+        virtual scalar alphaPacked() const;
+
+        //- Its implicit model's face fluxes bound the crossing volume
+        virtual bool hasCorrectionFlux() const
+        {
+            return true;
+        }
+
+        //- The face flux of its implicit model's correction
+        virtual const surfaceScalarField& correctionFlux() const;
 };
 
 
