@@ -9,8 +9,8 @@ flotsam) and the agitation
 
 writes the particle-weighted distribution of the theta a particle sees,
 and the mean slip w_jetsam - w_flotsam and mean agitation in bins of
-theta (cells holding both types, weighted by their particle mass), over the
-writes in T0 <= t <= T1.  Works for MP-PIC and CFD-DEM runs alike (one
+theta (cells holding both types, weighted by their particle mass), and the
+slip by theta and agitation together, over the writes in T0 <= t <= T1.  Works for MP-PIC and CFD-DEM runs alike (one
 parcel or particle a row); binary writes must be converted first
 (foamFormatConvert with writeFormat ascii).
 """
@@ -23,6 +23,9 @@ import numpy as np
 from blendedMPPIC import foamio
 
 EDGES = np.arange(0.0, 0.70001, 0.05)
+# the slip by theta and agitation: coarser theta bins, agitation in m/s
+THETA2 = np.array([0.0, 0.3, 0.45, 0.55, 2.0])
+AGIT2 = np.array([0.0, 0.05, 0.1, 0.2, 0.4, 1e9])
 
 
 def cells_of(case, t, cloud):
@@ -38,6 +41,8 @@ def stats(case, t0, t1, jetsam=1, fluid="air", cloud="kinematicCloud"):
     nb = len(EDGES) - 1
     hist = np.zeros(nb)
     slip = np.zeros(nb); agit = np.zeros(nb); wsum = np.zeros(nb)
+    shape2 = (len(THETA2) - 1, len(AGIT2) - 1)
+    slip2 = np.zeros(shape2); wsum2 = np.zeros(shape2)
     for t in times:
         alpha = np.asarray(foamio.read_internal(os.path.join(case, t, "alpha." + fluid)))
         c = foamio.read_cloud(case, t, ("typeId", "nParticle", "d", "rho", "U"), cloud)
@@ -58,7 +63,12 @@ def stats(case, t0, t1, jetsam=1, fluid="air", cloud="kinematicCloud"):
         slip += np.bincount(cb[both], (M*(wj - wf))[both], nb)
         agit += np.bincount(cb[both], (M*np.sqrt(var))[both], nb)
         wsum += np.bincount(cb[both], M[both], nb)
-    return times, hist/hist.sum(), slip/np.maximum(wsum, 1e-300), agit/np.maximum(wsum, 1e-300), wsum/wsum.sum()
+        it = np.clip(np.digitize(1 - alpha, THETA2) - 1, 0, shape2[0] - 1)[both]
+        ia = np.clip(np.digitize(np.sqrt(var), AGIT2) - 1, 0, shape2[1] - 1)[both]
+        np.add.at(slip2, (it, ia), (M*(wj - wf))[both])
+        np.add.at(wsum2, (it, ia), M[both])
+    return (times, hist/hist.sum(), slip/np.maximum(wsum, 1e-300), agit/np.maximum(wsum, 1e-300),
+            wsum/wsum.sum(), slip2/np.maximum(wsum2, 1e-300), wsum2/wsum2.sum())
 
 
 def main():
@@ -70,7 +80,7 @@ def main():
     ap.add_argument("--jetsam", type=int, default=1)
     ap.add_argument("--fluid", default="air")
     a = ap.parse_args()
-    times, h, s, g, w = stats(a.case, a.t0, a.t1, a.jetsam, a.fluid)
+    times, h, s, g, w, s2, w2 = stats(a.case, a.t0, a.t1, a.jetsam, a.fluid)
     lines = ["%s, %d writes over %s-%s s: per bin of the cell's theta, the mass fraction of the"
              " particles in it, and over the cells holding both types (their share of the"
              " mass in such cells) the mean w_jetsam - w_flotsam (negative: the jetsam sinks through the flotsam) and the agitation (m/s)."
@@ -80,6 +90,17 @@ def main():
         if h[i] > 0 or w[i] > 0:
             lines.append("| %.2f-%.2f | %.3f | %.3f | %.4f | %.4f |"
                          % (EDGES[i], EDGES[i + 1], h[i], w[i], s[i], g[i]))
+    lines += ["", "The slip by theta (rows) and agitation (columns, m/s) of the cells holding"
+              " both types: mean w_jetsam - w_flotsam (m/s), and in brackets the bin's share"
+              " of their mass (– where it holds none).", "",
+              "| theta | " + " | ".join("%g-%s" % (AGIT2[j], "%g" % AGIT2[j + 1] if AGIT2[j + 1] < 1e8 else "")
+                                       for j in range(len(AGIT2) - 1)) + " |",
+              "|---|" + "---|"*(len(AGIT2) - 1)]
+    for i in range(len(THETA2) - 1):
+        row = ["%.4f (%.3f)" % (s2[i, j], w2[i, j]) if w2[i, j] > 0 else "–"
+               for j in range(len(AGIT2) - 1)]
+        lines.append("| %g-%s | " % (THETA2[i], "%g" % THETA2[i + 1] if THETA2[i + 1] < 1 else "")
+                     + " | ".join(row) + " |")
     open(a.out, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
