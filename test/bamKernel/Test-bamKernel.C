@@ -410,6 +410,81 @@ static void testPackedDamping()
 }
 
 
+// Type exchange: each type's cell mean relaxes towards the cell's by
+// 1/(1 + x); parcels' velocities about their type's mean are kept; every
+// cell keeps its momentum; x = 0 changes nothing
+static void testTypeExchange()
+{
+    Random rnd(4321);
+    const label N = 3000, nCells = 5, nTypes = 3;
+    const Cloud c = randomCloud(N, nCells, rnd);
+    labelList typeOf(N);
+    forAll(typeOf, p) typeOf[p] = rnd.position<label>(0, nTypes - 1);
+    scalarList x(nCells);
+    forAll(x, i) x[i] = pow(10, rnd.position<scalar>(-3, 3));
+
+    List<vector> corr(N, Zero);
+    BAM::typeExchange(nCells, c.cellOf, typeOf, c.mass, c.u0, x, corr);
+
+    // the means before and after, per cell and per (cell, type)
+    scalarList M(nCells, Zero), Mt(nCells*nTypes, Zero);
+    List<vector> P0(nCells, Zero), P1(nCells, Zero);
+    List<vector> Pt0(nCells*nTypes, Zero), Pt1(nCells*nTypes, Zero);
+    scalarList scale(nCells, Zero);
+    forAll(c.cellOf, p)
+    {
+        const label i = c.cellOf[p], k = i*nTypes + typeOf[p];
+        const vector u1 = c.u0[p] + corr[p];
+        M[i] += c.mass[p];
+        Mt[k] += c.mass[p];
+        P0[i] += c.mass[p]*c.u0[p];
+        P1[i] += c.mass[p]*u1;
+        Pt0[k] += c.mass[p]*c.u0[p];
+        Pt1[k] += c.mass[p]*u1;
+        scale[i] += c.mass[p]*mag(c.u0[p]);
+    }
+    scalar worstP = 0, worstRate = 0, worstFluct = 0;
+    forAll(M, i)
+    {
+        worstP = max(worstP, mag(P1[i] - P0[i])/scale[i]);
+        const vector Uc = P0[i]/M[i];
+        for (label t = 0; t < nTypes; ++t)
+        {
+            const label k = i*nTypes + t;
+            if (Mt[k] == 0) continue;
+            const vector want = Uc + (Pt0[k]/Mt[k] - Uc)/(1 + x[i]);
+            worstRate = max(worstRate, mag(Pt1[k]/Mt[k] - want));
+        }
+    }
+    // every parcel of a (cell, type) gets the same increment
+    List<vector> first(nCells*nTypes, vector::uniform(GREAT));
+    forAll(corr, p)
+    {
+        const label k = c.cellOf[p]*nTypes + typeOf[p];
+        if (first[k].x() == GREAT) first[k] = corr[p];
+        worstFluct = max(worstFluct, mag(corr[p] - first[k]));
+    }
+    const scalar tolSum = 2*N/nCells*eps;
+    check(worstP <= tolSum, "type exchange: |sum m du|/sum m|u| per cell", worstP, tolSum);
+    check(worstRate <= tolSum, "type exchange: max |U_t' - (U_c + (U_t - U_c)/(1 + x))|", worstRate, tolSum);
+    check(worstFluct == 0, "type exchange: spread of the increments of one type in a cell", worstFluct, 0);
+
+    x = Zero;
+    corr = Zero;
+    BAM::typeExchange(nCells, c.cellOf, typeOf, c.mass, c.u0, x, corr);
+    scalar maxCorr = 0;
+    forAll(corr, p) maxCorr = max(maxCorr, mag(corr[p]));
+    check(maxCorr == 0, "type exchange, x = 0: max |correction|", maxCorr, 0);
+
+    // the agitation of one cell of two parcels of equal mass at +-v: v
+    const labelList one(2, Zero);
+    const scalarList m2(2, 1e-6);
+    const List<vector> u2({vector(0.3, 0, 0), vector(-0.3, 0, 0)});
+    const scalar sigma = BAM::cellAgitation(1, one, m2, u2)[0];
+    check(mag(sigma - 0.3) <= 4*eps, "agitation of two parcels at +-0.3 m/s", mag(sigma - 0.3), 4*eps);
+}
+
+
 int main(int argc, char *argv[])
 {
     Info<< "BAM kernel verification" << nl << endl;
@@ -438,6 +513,7 @@ int main(int argc, char *argv[])
 
     testRandom();
     testPackedDamping();
+    testTypeExchange();
 
     return checksDone();
 }

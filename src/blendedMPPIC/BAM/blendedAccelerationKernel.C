@@ -212,4 +212,74 @@ void Foam::BAM::implicitVelocity
 }
 
 
+void Foam::BAM::typeExchange
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const labelUList& typeOf,
+    const scalarUList& mass,
+    const UList<vector>& u,
+    const scalarUList& x,
+    UList<vector>& correction
+)
+{
+    label nTypes = 0;
+    forAll(typeOf, p)
+    {
+        nTypes = max(nTypes, typeOf[p] + 1);
+    }
+
+    const scalarList M(cellMass(nCells, cellOf, mass));
+    List<vector> Uc;
+    cellMassMean(nCells, cellOf, mass, M, u, Uc);
+
+    // Each (cell, type)'s mass and momentum
+    scalarList Mt(nCells*nTypes, Zero);
+    List<vector> Pt(nCells*nTypes, Zero);
+    forAll(cellOf, p)
+    {
+        const label k = cellOf[p]*nTypes + typeOf[p];
+        Mt[k] += mass[p];
+        Pt[k] += mass[p]*u[p];
+    }
+    forAll(Pt, k)
+    {
+        if (Mt[k] > 0)
+        {
+            const label c = k/nTypes;
+            Pt[k] = -(x[c]/(1 + x[c]))*(Pt[k]/Mt[k] - Uc[c]);
+        }
+    }
+    forAll(cellOf, p)
+    {
+        correction[p] += Pt[cellOf[p]*nTypes + typeOf[p]];
+    }
+}
+
+
+Foam::scalarList Foam::BAM::cellAgitation
+(
+    const label nCells,
+    const labelUList& cellOf,
+    const scalarUList& mass,
+    const UList<vector>& u
+)
+{
+    const scalarList M(cellMass(nCells, cellOf, mass));
+    List<vector> Uc;
+    cellMassMean(nCells, cellOf, mass, M, u, Uc);
+
+    scalarList var(nCells, Zero);
+    forAll(cellOf, p)
+    {
+        var[cellOf[p]] += mass[p]*magSqr(u[p] - Uc[cellOf[p]]);
+    }
+    forAll(var, c)
+    {
+        var[c] = M[c] > 0 ? sqrt(var[c]/M[c]) : 0;
+    }
+    return var;
+}
+
+
 // ************************************************************************* //

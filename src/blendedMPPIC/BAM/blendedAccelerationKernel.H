@@ -56,6 +56,14 @@ Description
                momentum of every cell is unchanged.  The blend removes
                the drag's differential forcing there, this restores its
                damping of relative motion, which the blend also removes.
+    type exchange (an option, our addition): each particle type's
+               mass-mean velocity in a cell, U_t, relaxes towards the
+               cell's, U_c, at a rate 1/tau_c, Euler implicit,
+                   dU_t = -(x_c/(1 + x_c)) (U_t - U_c),   x_c = dt/tau_c,
+               added to every parcel of that type and cell: a parcel's
+               velocity about its type's mean is left alone, and
+               sum_t M_t dU_t = 0, so the particle momentum of every cell
+               is unchanged.
 
 SourceFiles
     blendedAccelerationKernel.C
@@ -113,6 +121,31 @@ void packedDamping
     const UList<vector>& u,         // velocity
     const scalarUList& phi,         // blending weight of each cell
     UList<vector>& correction       // in/out: velocity correction
+);
+
+
+//- Type exchange: each type's cell-mean velocity relaxes towards the
+//  cell's, Euler implicit over x_c = dt/tau_c; added to correction
+void typeExchange
+(
+    const label nCells,
+    const labelUList& cellOf,       // cell of each parcel
+    const labelUList& typeOf,       // particle type of each parcel, >= 0
+    const scalarUList& mass,        // mass of each parcel (nParticle*m)
+    const UList<vector>& u,         // velocity
+    const scalarUList& x,           // dt/tau of each cell, >= 0
+    UList<vector>& correction       // in/out: velocity correction
+);
+
+
+//- Mass-weighted rms of the parcels' velocities about their cell's mass
+//  mean (zero in cells without parcels)
+scalarList cellAgitation
+(
+    const label nCells,
+    const labelUList& cellOf,       // cell of each parcel
+    const scalarUList& mass,        // mass of each parcel (nParticle*m)
+    const UList<vector>& u          // velocity
 );
 
 

@@ -38,6 +38,19 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::schemeNames
 });
 
 
+template<class CloudType>
+const Foam::Enum
+<
+    typename Foam::PackingModels::BlendedAcceleration<CloudType>::exchange
+>
+Foam::PackingModels::BlendedAcceleration<CloudType>::exchangeNames
+({
+    { exchange::none, "none" },
+    { exchange::constant, "constant" },
+    { exchange::collision, "collision" },
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
@@ -160,6 +173,37 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked() const
 
 
 template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::readExchange()
+{
+    exchange_ = exchange::none;
+    exchangeTau_ = exchangeThetaMin_ = exchangeE_ = 0;
+    if (!coeffs_.found("typeExchange"))
+    {
+        return;
+    }
+    const dictionary& d =
+        readSubDict(coeffs_, "typeExchange", "(type none | constant | collision)");
+    exchange_ = readChoice(d, "type", exchangeNames, "a type exchange rate");
+    switch (exchange_)
+    {
+        case exchange::none:
+            checkKeywords(d, {"type"}, "typeExchange none");
+            break;
+        case exchange::constant:
+            checkKeywords(d, {"type", "tau", "thetaMin"}, "typeExchange constant");
+            exchangeTau_ = readInRange(d, "tau", allowedRange{0, GREAT, true, true});
+            exchangeThetaMin_ =
+                readInRange(d, "thetaMin", 0, allowedRange{0, 1, false, true});
+            break;
+        case exchange::collision:
+            checkKeywords(d, {"type", "e"}, "typeExchange collision");
+            exchangeE_ = readInRange(d, "e", allowedRange{0, 1, false, true});
+            break;
+    }
+}
+
+
+template<class CloudType>
 Foam::IOobject
 Foam::PackingModels::BlendedAcceleration<CloudType>::outputIO
 (
@@ -258,6 +302,10 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     ),
     packedDamping_(Foam::readSwitch(coeffs_, "packedDamping")),
     faceLimit_(Foam::readSwitch(coeffs_, "faceCrossingLimit")),
+    exchange_(exchange::none),
+    exchangeTau_(0),
+    exchangeThetaMin_(0),
+    exchangeE_(0),
     inner_(newInner(coeffs_, owner)),
     stock_(newStockInner()),
     innerWallImpulse_(parcelRequests::of(inner_()).keepWallImpulse()),
@@ -282,10 +330,12 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         coeffs_,
         {
             "scheme", "packingModel", "packedDamping", "faceCrossingLimit",
-            "blendingFunction", "alphaPacked", "*Coeffs"
+            "typeExchange", "blendingFunction", "alphaPacked", "*Coeffs"
         },
         "packingModel " + typeName
     );
+
+    readExchange();
 
     if (faceLimit_ && !innerModel().hasCorrectionFlux())
     {
@@ -311,6 +361,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         << ", inner packing model " << inner_->type()
         << ", packed damping " << (packedDamping_ ? "on" : "off")
         << ", face crossing limit " << (faceLimit_ ? "on" : "off")
+        << ", type exchange " << exchangeNames[exchange_]
         << ", phi ";
     blending_->info(Info);
     Info<< endl;
@@ -339,7 +390,9 @@ setSize
     const label n,
     const bool drag,
     const bool implicit,
-    const bool limit
+    const bool limit,
+    const bool exchange,
+    const bool collision
 )
 {
     // DynamicLists: reallocated only when the cloud outgrows them (a step
@@ -350,10 +403,19 @@ setSize
     inner.setSize(n);
     dU.setSize(n);
     corr.setSize(n);
-    if (drag)
+    if (drag || exchange)
     {
         DDt.setSize(n);
         U.setSize(n);
+    }
+    if (exchange)
+    {
+        type.setSize(n);
+    }
+    if (collision)
+    {
+        nd2.setSize(n);
+        nd3.setSize(n);
     }
     if (implicit)
     {
@@ -378,9 +440,11 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::gather
 
     CloudType& cloud = this->owner();
     const bool drag = needsDrag();
+    const bool exch = exchange_ != exchange::none;
+    const bool coll = exchange_ == exchange::collision;
 
     parcelArrays& w = work_;
-    w.setSize(cloud.size(), drag, scheme_ == scheme::implicit, faceLimit_);
+    w.setSize(cloud.size(), drag, scheme_ == scheme::implicit, faceLimit_, exch, coll);
 
     scalarField& theta = theta_.primitiveFieldRef();
     theta = Zero;
@@ -418,7 +482,20 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::gather
         if (drag)
         {
             w.DDt[i] = p.DDt();
+        }
+        if (drag || exch)
+        {
             w.U[i] = p.U();
+        }
+        if (exch)
+        {
+            w.type[i] = p.typeId();
+        }
+        if (coll)
+        {
+            const scalar d2 = p.nParticle()*sqr(p.d());
+            w.nd2[i] = d2;
+            w.nd3[i] = d2*p.d();
         }
         ++i;
     }
@@ -495,15 +572,75 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::dampPacked()
     parcelArrays& w = work_;
 
     // Relative to the cell's mean velocity after the blend
-    forAll(w.U, i)
+    List<vector> u(w.U.size());
+    forAll(u, i)
     {
-        w.U[i] += w.corr[i];
+        u[i] = w.U[i] + w.corr[i];
     }
     BAM::packedDamping
     (
-        this->owner().mesh().nCells(), w.cell, w.mass, w.DDt, w.U,
+        this->owner().mesh().nCells(), w.cell, w.mass, w.DDt, u,
         phi_.primitiveField(), w.corr
     );
+}
+
+
+template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::exchangeTypes
+(
+    const scalar dt
+)
+{
+    const label nCells = this->owner().mesh().nCells();
+    const scalarField& theta = theta_.primitiveField();
+    parcelArrays& w = work_;
+
+    // The velocities after the blend (and packed damping)
+    List<vector> u(w.U.size());
+    forAll(u, i)
+    {
+        u[i] = w.U[i] + w.corr[i];
+    }
+
+    scalarList x(nCells, Zero);
+    if (exchange_ == exchange::constant)
+    {
+        forAll(x, c)
+        {
+            x[c] = theta[c] >= exchangeThetaMin_ ? dt/exchangeTau_ : 0;
+        }
+    }
+    else
+    {
+        // v1912's equilibrium collision time scale (O'Rourke & Snider,
+        // Chem. Eng. Sci. 65 (2010) 6014), with the cell's theta, Sauter
+        // radius and velocity spread about its mean:
+        //     1/tau = a theta sigma/r32 alphaPacked/(alphaPacked - theta),
+        //     a = 16/sqrt(3 pi) (1 - e^2)/4;
+        // over-packed cells lock their types together (x large)
+        const scalar a =
+            16.0/sqrt(3.0*constant::mathematical::pi)*0.25*(1 - sqr(exchangeE_));
+        const scalar ap = innerModel().alphaPacked();
+        const scalarList sigma(BAM::cellAgitation(nCells, w.cell, w.mass, u));
+        scalarList s2(nCells, Zero), s3(nCells, Zero);
+        forAll(w.cell, i)
+        {
+            s2[w.cell[i]] += w.nd2[i];
+            s3[w.cell[i]] += w.nd3[i];
+        }
+        forAll(x, c)
+        {
+            if (s2[c] > 0)
+            {
+                const scalar r32 = 0.5*s3[c]/s2[c];
+                x[c] =
+                    dt*a*theta[c]*sigma[c]/r32
+                   *ap/max(ap - theta[c], SMALL);
+            }
+        }
+    }
+
+    BAM::typeExchange(nCells, w.cell, w.type, w.mass, u, x, w.corr);
 }
 
 
@@ -611,6 +748,10 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     if (packedDamping_)
     {
         dampPacked();
+    }
+    if (exchange_ != exchange::none)
+    {
+        exchangeTypes(dt);
     }
     if (faceLimit_)
     {

@@ -43,6 +43,15 @@ Description
     carries the sub-cell structure that keeps a bed from over-packing, and
     the implicit model's is the same for all particles at a location
     already (blending it too let a packed bed over-pack to theta = 1.4).
+    Option typeExchange (our addition, default none; a candidate of issue
+    38, not used by the tutorials): after the blend each particle type's
+    mass-mean velocity in a cell relaxes towards the cell's, Euler
+    implicit, at a rate 1/tau that is constant (where theta >= thetaMin)
+    or the collision rate of v1912's equilibrium time scale (O'Rourke &
+    Snider, Chem. Eng. Sci. 65 (2010) 6014) from the cell's theta, Sauter
+    radius and velocity spread: the slip between the types is damped, the
+    mixture's velocity fluctuations about each type's mean are not, and
+    every cell keeps its particle momentum (BAM::typeExchange).
     Option faceCrossingLimit (inner implicit or boundedImplicit model only,
     default off): in the correction pass no more particle volume crosses a
     cell face than the correction's face flux carries, theta phi dt
@@ -106,6 +115,11 @@ Usage
         faceCrossingLimit off;          // on: no more volume across a face
                                         // than its correction flux carries
                                         // (default off; inner implicit)
+        typeExchange                    // optional (default none): each
+        {                               // type's cell-mean velocity relaxes
+            type        collision;      // towards the cell's: none |
+            e           0.9;            // constant (tau [s], thetaMin) |
+        }                               // collision (e in [0, 1))
 
         packingModel    implicit;       // inner contact-stress model:
                                         // implicit | boundedImplicit | none
@@ -180,6 +194,17 @@ public:
 
     static const Enum<scheme> schemeNames;
 
+    //- The rate at which the types' cell means relax towards the cell's
+    //  (typeExchange, our addition)
+    enum class exchange
+    {
+        none,
+        constant,
+        collision
+    };
+
+    static const Enum<exchange> exchangeNames;
+
 
 private:
 
@@ -196,6 +221,13 @@ private:
 
         //- Limit the volume crossing a face (faceCrossingLimit)
         const bool faceLimit_;
+
+        //- typeExchange: its rate, and its coefficients (constant: tau,
+        //  thetaMin; collision: e)
+        exchange exchange_;
+        scalar exchangeTau_;
+        scalar exchangeThetaMin_;
+        scalar exchangeE_;
 
         //- The inner packing model (contact stress)
         autoPtr<PackingModel<CloudType>> inner_;
@@ -219,20 +251,24 @@ private:
         //- Per-parcel work arrays of a step, kept between steps
         struct parcelArrays
         {
-            DynamicList<label> cell;
+            DynamicList<label> cell, type;
             DynamicList<scalar> mass, DDt;
             DynamicList<vector> inner, dU, corr, U, u0, dUA;
             DynamicList<point> x;
-            DynamicList<scalar> vol;
+            DynamicList<scalar> vol, nd2, nd3;
 
-            //- n entries; DDt and U only when drag, u0 and dUA only
-            //  when implicit, x and vol only when limit
+            //- n entries; DDt and U only when drag or exchange, u0 and
+            //  dUA only when implicit, x and vol only when limit, type
+            //  only when exchange, nd2 and nd3 (sum n d^2, n d^3) only
+            //  for the collision rate
             void setSize
             (
                 const label n,
                 const bool drag,
                 const bool implicit,
-                const bool limit
+                const bool limit,
+                const bool exchange,
+                const bool collision
             );
         };
 
@@ -261,6 +297,9 @@ private:
 
         //- Close pack of the inner model's particle stress, the top of phi
         scalar alphaPacked() const;
+
+        //- Read the optional typeExchange dictionary
+        void readExchange();
 
         //- The implicit scheme and the packed damping need each parcel's
         //  drag coefficient over the step (recorded in the linear track)
@@ -291,6 +330,10 @@ private:
 
             //- packedDamping: relative velocities where phi = 1
             void dampPacked();
+
+            //- typeExchange: each type's cell-mean velocity towards the
+            //  cell's (BAM::typeExchange), at the rate exchange_ gives
+            void exchangeTypes(const scalar dt);
 
             //- faceCrossingLimit: the correction's volume across each face
             void limitFaces(const scalar dt);
