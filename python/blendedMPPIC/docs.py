@@ -127,13 +127,17 @@ def first_number(text):
     return m.group(0)
 
 
+def rounded(number, digits):
+    """A number as written, to `digits` decimals: 0.715 -> 0.72 (half up on
+    the decimal digits, not on the binary float)."""
+    q = decimal.Decimal(1).scaleb(-digits)
+    return str(decimal.Decimal(number).quantize(q, rounding=decimal.ROUND_HALF_UP))
+
+
 def cite(spec):
     key, _, digits = spec.partition("~")
     v = first_number(cell(key))
-    if not digits:
-        return v
-    q = decimal.Decimal(1).scaleb(-int(digits))   # 0.715 -> 0.72, as written
-    return str(decimal.Decimal(v).quantize(q, rounding=decimal.ROUND_HALF_UP))
+    return rounded(v, int(digits)) if digits else v
 
 
 def render_table(header, rows):
@@ -281,10 +285,12 @@ def end_time(case):
 def block_costs(only=None):
     """The tutorials' solver CPU, from the runs of their validation; with
     `only`, one sentence for that tutorial."""
+    costs = [c for c in COSTS if only in (None, c[0])]
+    if not costs:
+        raise DocError("block 'cost %s': no such tutorial (%s)"
+                       % (only, ", ".join(c[0] for c in COSTS)))
     rows = []
-    for tut, path, label in COSTS:
-        if only and tut != only:
-            continue
+    for tut, path, label in costs:
         with open(os.path.join(ROOT, path)) as f:
             text = f.read()
         m = re.search(r"^- %s: .*?ExecutionTime = (\S+) s" % re.escape(label), text, re.M)
@@ -296,11 +302,7 @@ def block_costs(only=None):
         rows.append(["`%s`" % tut, "%g" % tend, "%.0f" % per, "%.0f" % (per * tend),
                      "%s s of `%s` (%s)" % (m.group(1), label, path)])
     if only:
-        if not rows:
-            raise DocError("block 'cost %s': no such tutorial (%s)"
-                           % (only, ", ".join(c[0] for c in COSTS)))
         r = rows[0]
-        tut, path, label = [c for c in COSTS if c[0] == only][0]
         return ("Its solver takes about %s s of CPU for the %s s it simulates (measured on "
                 "`%s` of %s)." % (r[3], r[1], label, path))
     return render_table(["tutorial", "`./Allrun` simulates [s]", "solver CPU per simulated s",
@@ -473,7 +475,7 @@ def loose_numbers(doc, text):
     loose = []
     for x in NUMBER.findall(bare):
         d = len(x.split(".")[1])
-        if not any(len(h.split(".")[1]) >= d and abs(round(float(h), d) - float(x)) < 1e-9
+        if not any(len(h.split(".")[1]) >= d and rounded(h, d) == rounded(x, d)
                    for h in held):
             loose.append(x)
     return loose

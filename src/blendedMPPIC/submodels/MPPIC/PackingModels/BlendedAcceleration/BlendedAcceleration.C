@@ -175,8 +175,6 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::alphaPacked() const
 template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::readExchange()
 {
-    exchange_ = exchange::none;
-    exchangeTau_ = exchangeThetaMin_ = exchangeE_ = 0;
     if (!coeffs_.found("typeExchange"))
     {
         return;
@@ -567,19 +565,28 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::blend()
 
 
 template<class CloudType>
+const Foam::UList<Foam::vector>&
+Foam::PackingModels::BlendedAcceleration<CloudType>::afterBlend()
+{
+    parcelArrays& w = work_;
+    w.u1.setSize(w.U.size());
+    forAll(w.u1, i)
+    {
+        w.u1[i] = w.U[i] + w.corr[i];
+    }
+    return w.u1;
+}
+
+
+template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::dampPacked()
 {
     parcelArrays& w = work_;
 
     // Relative to the cell's mean velocity after the blend
-    List<vector> u(w.U.size());
-    forAll(u, i)
-    {
-        u[i] = w.U[i] + w.corr[i];
-    }
     BAM::packedDamping
     (
-        this->owner().mesh().nCells(), w.cell, w.mass, w.DDt, u,
+        this->owner().mesh().nCells(), w.cell, w.mass, w.DDt, afterBlend(),
         phi_.primitiveField(), w.corr
     );
 }
@@ -596,11 +603,7 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::exchangeTypes
     parcelArrays& w = work_;
 
     // The velocities after the blend (and packed damping)
-    List<vector> u(w.U.size());
-    forAll(u, i)
-    {
-        u[i] = w.U[i] + w.corr[i];
-    }
+    const UList<vector>& u = afterBlend();
 
     scalarList x(nCells, Zero);
     if (exchange_ == exchange::constant)
@@ -620,7 +623,7 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::exchangeTypes
         // over-packed cells lock their types together (x large)
         const scalar a =
             16.0/sqrt(3.0*constant::mathematical::pi)*0.25*(1 - sqr(exchangeE_));
-        const scalar ap = innerModel().alphaPacked();
+        const scalar ap = blending_->alphaPacked();
         const scalarList sigma(BAM::cellAgitation(nCells, w.cell, w.mass, u));
         scalarList s2(nCells, Zero), s3(nCells, Zero);
         forAll(w.cell, i)

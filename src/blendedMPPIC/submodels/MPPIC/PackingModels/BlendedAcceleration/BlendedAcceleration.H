@@ -253,7 +253,7 @@ private:
         {
             DynamicList<label> cell, type;
             DynamicList<scalar> mass, DDt;
-            DynamicList<vector> inner, dU, corr, U, u0, dUA;
+            DynamicList<vector> inner, dU, corr, U, u0, dUA, u1;
             DynamicList<point> x;
             DynamicList<scalar> vol, nd2, nd3;
 
@@ -327,6 +327,10 @@ private:
             //  or implicit; implicit gives the gas the change of the drag
             //  impulse
             void blend();
+
+            //- Each parcel's velocity after the stages so far, U + corr
+            //  (work_.u1, filled anew)
+            const UList<vector>& afterBlend();
 
             //- packedDamping: relative velocities where phi = 1
             void dampPacked();

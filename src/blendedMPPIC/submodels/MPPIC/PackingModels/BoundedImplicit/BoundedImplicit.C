@@ -17,6 +17,7 @@ License
 
 #include "BoundedImplicit.H"
 #include "readInRange.H"
+#include "stockInner.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -260,18 +261,7 @@ template<class CloudType>
 const Foam::surfaceScalarField&
 Foam::PackingModels::BoundedImplicit<CloudType>::correctionFlux() const
 {
-    // The name v1912's implicit model registers its alpha equation's
-    // correction flux under
-    const word name(this->owner().name() + ":phiCorrect");
-    const fvMesh& mesh = this->owner().mesh();
-    if (!mesh.foundObject<surfaceScalarField>(name))
-    {
-        FatalErrorInFunction
-            << "the implicit model's face flux " << name
-            << " is not on the mesh (before its first cacheFields?)"
-            << exit(FatalError);
-    }
-    return mesh.lookupObject<surfaceScalarField>(name);
+    return stockInner::implicitFlux(this->owner().mesh(), this->owner().name());
 }
 
 

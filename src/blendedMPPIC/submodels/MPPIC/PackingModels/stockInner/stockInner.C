@@ -93,22 +93,39 @@ Foam::stockInner::stockInner
     type_(type),
     alphaPacked_(readAlphaPacked(type, coeffs)),
     db_(db),
-    fluxName_(type == "implicit" ? word(cloudName + ":phiCorrect") : word::null)
+    cloudName_(cloudName)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-const Foam::surfaceScalarField& Foam::stockInner::correctionFlux() const
+const Foam::surfaceScalarField& Foam::stockInner::implicitFlux
+(
+    const objectRegistry& db,
+    const word& cloudName
+)
 {
-    if (fluxName_.empty() || !db_.foundObject<surfaceScalarField>(fluxName_))
+    const word name(cloudName + ":phiCorrect");
+    if (!db.foundObject<surfaceScalarField>(name))
     {
         FatalErrorInFunction
-            << "the inner packing model " << type_ << " has no face flux "
-            << (fluxName_.empty() ? string("of its correction") : string(fluxName_))
-            << " on the mesh" << exit(FatalError);
+            << "the implicit model's face flux " << name
+            << " is not on the mesh (before its first cacheFields?)"
+            << exit(FatalError);
     }
-    return db_.lookupObject<surfaceScalarField>(fluxName_);
+    return db.lookupObject<surfaceScalarField>(name);
+}
+
+
+const Foam::surfaceScalarField& Foam::stockInner::correctionFlux() const
+{
+    if (!hasCorrectionFlux())
+    {
+        FatalErrorInFunction
+            << "the inner packing model " << type_
+            << " has no face flux of its correction" << exit(FatalError);
+    }
+    return implicitFlux(db_, cloudName_);
 }
 
 

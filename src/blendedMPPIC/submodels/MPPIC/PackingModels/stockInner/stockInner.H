@@ -62,8 +62,8 @@ class stockInner
         //- Where v1912's implicit model registers its face flux
         const objectRegistry& db_;
 
-        //- Its name, <cloud>:phiCorrect (implicit only)
-        const word fluxName_;
+        //- The cloud's name, which that flux's name starts with
+        const word cloudName_;
 
 
 public:
@@ -73,6 +73,15 @@ public:
 
     //- The inner models BAM accepts, for its messages
     static string allowed();
+
+    //- The face flux v1912's implicit model registers, <cloud>:phiCorrect,
+    //  after its cacheFields(true) of the step (also boundedImplicit's,
+    //  which wraps that model)
+    static const surfaceScalarField& implicitFlux
+    (
+        const objectRegistry& db,
+        const word& cloudName
+    );
 
     //- Construct for the inner model type of BAM's coefficients, the mesh
     //  and the cloud's name; FatalIOError (naming the keyword) when its
