@@ -3,7 +3,7 @@
 particle types (one manualInjection model per type, so typeId = type index),
 for blendedMPPICFoam or MPPICFoam.
 
-    boxCase.py <caseDir> key=value ...
+    python3 -m blendedMPPIC.boxCase <caseDir> key=value ...
 
 Keys (defaults in DEFAULTS): box (Lx Ly Lz, m), cells (nx ny nz), nu, rhoc,
 Uin (superficial gas velocity through the bottom, 0: closed bottom),

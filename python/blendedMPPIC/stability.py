@@ -7,7 +7,7 @@ short runs at the corners of what a user's scene can hold, each asserting
   - the parcel count and mass of every type stay as injected
     (segregation table; closed box, walls rebound).
 
-    stability.py <workDir> <fast|full> [results.md] [key=value ...]
+    python3 -m blendedMPPIC.stability <workDir> <fast|full> [results.md] [key=value ...]
 
 Every corner changes one thing from a base case (BASE below): a 2-type bed
 of glass in a 20 x 20 x 100 mm box of air (2 x 2 x 10 cells), the lower

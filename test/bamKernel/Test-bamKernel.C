@@ -485,6 +485,43 @@ static void testTypeExchange()
 }
 
 
+// Held packing: a steady theta is its own held theta; a rise is taken at
+// once; after a fall from theta0 to theta1 at t = 0 the held theta is
+// theta1 + (theta0 - theta1) exp(-t/tau) at every step, exactly (the
+// recursion is that exponential sampled at the steps, to round-off); and
+// it never falls below the cell's theta
+static void testHoldPacking()
+{
+    const scalar tau = 0.05, dt = 2e-4, a = Foam::exp(-dt/tau);
+    const scalar th0 = 0.58, th1 = 0.31;
+    scalarList hold({0.45, 0.2, 0.6});
+    const scalarList steady(hold);
+    BAM::holdPacking(steady, a, hold);
+    scalar err = max(mag(hold - steady));
+    check(err <= 4*eps, "held packing, steady theta: max |theta_h - theta|", err, 4*eps);
+
+    scalarList theta({th1, th0, th1});
+    hold = scalarList({th0, 0.1, th1});
+    BAM::holdPacking(theta, a, hold);
+    check(hold[1] == th0, "held packing, a rise: theta_h = theta at once", mag(hold[1] - th0), 0);
+
+    scalar worst = 0, below = 0;
+    hold = scalarList({th0, th0, th0});
+    const label n = 1000;
+    for (label k = 1; k <= n; ++k)
+    {
+        BAM::holdPacking(theta, a, hold);
+        const scalar want = th1 + (th0 - th1)*Foam::exp(-k*dt/tau);
+        worst = max(worst, mag(hold[0] - want));
+        below = max(below, theta[0] - hold[0]);
+    }
+    // each step's error grows by one rounding of (th0 - th1) a^k
+    const scalar tol = 4*n*eps;
+    check(worst <= tol, "held packing, a fall: max |theta_h - (theta1 + dtheta e^{-t/tau})|", worst, tol);
+    check(below <= 0, "held packing: theta - theta_h, largest", below, 0);
+}
+
+
 int main(int argc, char *argv[])
 {
     Info<< "BAM kernel verification" << nl << endl;
@@ -514,6 +551,7 @@ int main(int argc, char *argv[])
     testRandom();
     testPackedDamping();
     testTypeExchange();
+    testHoldPacking();
 
     return checksDone();
 }

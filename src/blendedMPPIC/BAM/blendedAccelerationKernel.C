@@ -282,4 +282,18 @@ Foam::scalarList Foam::BAM::cellAgitation
 }
 
 
+void Foam::BAM::holdPacking
+(
+    const scalarUList& theta,
+    const scalar a,
+    UList<scalar>& hold
+)
+{
+    forAll(theta, c)
+    {
+        hold[c] = max(theta[c], a*hold[c] + (1 - a)*theta[c]);
+    }
+}
+
+
 // ************************************************************************* //

@@ -64,6 +64,14 @@ Description
                velocity about its type's mean is left alone, and
                sum_t M_t dU_t = 0, so the particle momentum of every cell
                is unchanged.
+    held packing (an option, our addition): the theta that phi is taken
+               of rises with the cell's theta at once and relaxes towards
+               it over a time tau when it falls,
+                   theta_h' = max(theta, a theta_h + (1 - a) theta),
+                   a = exp(-dt/tau),
+               so that a cell keeps the packing of its emulsion for about
+               tau after a bubble or a void has passed; a steady theta is
+               its own theta_h.
 
 SourceFiles
     blendedAccelerationKernel.C
@@ -135,6 +143,16 @@ void typeExchange
     const UList<vector>& u,         // velocity
     const scalarUList& x,           // dt/tau of each cell, >= 0
     UList<vector>& correction       // in/out: velocity correction
+);
+
+
+//- Held packing: theta_h of each cell after a step over which the
+//  held one decays towards theta by the factor a = exp(-dt/tau)
+void holdPacking
+(
+    const scalarUList& theta,       // the cell's theta over the step
+    const scalar a,                 // exp(-dt/tau), in [0, 1]
+    UList<scalar>& hold             // in/out: theta_h of each cell
 );
 
 

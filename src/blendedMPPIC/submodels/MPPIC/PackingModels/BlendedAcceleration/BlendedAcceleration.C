@@ -51,6 +51,18 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::exchangeNames
 });
 
 
+template<class CloudType>
+const Foam::Enum
+<
+    typename Foam::PackingModels::BlendedAcceleration<CloudType>::measure
+>
+Foam::PackingModels::BlendedAcceleration<CloudType>::measureNames
+({
+    { measure::cell, "cell" },
+    { measure::hold, "hold" },
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
@@ -202,6 +214,57 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::readExchange()
 
 
 template<class CloudType>
+void Foam::PackingModels::BlendedAcceleration<CloudType>::readMeasure()
+{
+    if (coeffs_.found("packingMeasure"))
+    {
+        const dictionary& d =
+            readSubDict(coeffs_, "packingMeasure", "(type cell | hold)");
+        measure_ = readChoice(d, "type", measureNames, "a packing measure");
+        switch (measure_)
+        {
+            case measure::cell:
+                checkKeywords(d, {"type"}, "packingMeasure cell");
+                break;
+            case measure::hold:
+                checkKeywords(d, {"type", "tau"}, "packingMeasure hold");
+                holdTau_ = readInRange(d, "tau", allowedRange{0, GREAT, true, true});
+                break;
+        }
+    }
+    if (measure_ != measure::hold)
+    {
+        return;
+    }
+
+    // A restart goes on from the held theta it wrote; a new run starts it
+    // at its first step's theta
+    const fvMesh& mesh = this->owner().mesh();
+    IOobject io(outputIO(this->owner(), "thetaHoldBAM"));
+    io.readOpt() = IOobject::MUST_READ;
+    holdValid_ = io.typeHeaderOk<volScalarField>(true);
+    if (holdValid_)
+    {
+        thetaHold_.reset(new volScalarField(io, mesh));
+    }
+    else
+    {
+        io.readOpt() = IOobject::NO_READ;
+        thetaHold_.reset
+        (
+            new volScalarField
+            (
+                io,
+                mesh,
+                dimensionedScalar(dimless, Zero),
+                zeroGradientFvPatchScalarField::typeName
+            )
+        );
+    }
+}
+
+
+template<class CloudType>
 Foam::IOobject
 Foam::PackingModels::BlendedAcceleration<CloudType>::outputIO
 (
@@ -304,6 +367,10 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     exchangeTau_(0),
     exchangeThetaMin_(0),
     exchangeE_(0),
+    measure_(measure::cell),
+    holdTau_(0),
+    thetaHold_(),
+    holdValid_(false),
     inner_(newInner(coeffs_, owner)),
     stock_(newStockInner()),
     innerWallImpulse_(parcelRequests::of(inner_()).keepWallImpulse()),
@@ -328,12 +395,14 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         coeffs_,
         {
             "scheme", "packingModel", "packedDamping", "faceCrossingLimit",
-            "typeExchange", "blendingFunction", "alphaPacked", "*Coeffs"
+            "typeExchange", "packingMeasure", "blendingFunction",
+            "alphaPacked", "*Coeffs"
         },
         "packingModel " + typeName
     );
 
     readExchange();
+    readMeasure();
 
     if (faceLimit_ && !innerModel().hasCorrectionFlux())
     {
@@ -360,7 +429,12 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
         << ", packed damping " << (packedDamping_ ? "on" : "off")
         << ", face crossing limit " << (faceLimit_ ? "on" : "off")
         << ", type exchange " << exchangeNames[exchange_]
-        << ", phi ";
+        << ", packing measure " << measureNames[measure_];
+    if (measure_ == measure::hold)
+    {
+        Info<< " (tau " << holdTau_ << " s)";
+    }
+    Info<< ", phi ";
     blending_->info(Info);
     Info<< endl;
 }
@@ -501,18 +575,38 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::gather
 
 
 template<class CloudType>
-void Foam::PackingModels::BlendedAcceleration<CloudType>::packing()
+void Foam::PackingModels::BlendedAcceleration<CloudType>::packing
+(
+    const scalar dt
+)
 {
     // theta_ holds each cell's particle volume (gather)
     theta_.primitiveFieldRef() /= this->owner().mesh().V();
     theta_.correctBoundaryConditions();
+
+    if (measure_ == measure::hold)
+    {
+        volScalarField& hold = thetaHold_();
+        if (!holdValid_)
+        {
+            hold.primitiveFieldRef() = theta_.primitiveField();
+            holdValid_ = true;
+        }
+        BAM::holdPacking
+        (
+            theta_.primitiveField(), Foam::exp(-dt/holdTau_), hold.primitiveFieldRef()
+        );
+        hold.correctBoundaryConditions();
+    }
 }
 
 
 template<class CloudType>
 void Foam::PackingModels::BlendedAcceleration<CloudType>::weight()
 {
-    phi_.primitiveFieldRef() = blending_->value(theta_.primitiveField());
+    const volScalarField& theta =
+        measure_ == measure::hold ? thetaHold_() : theta_;
+    phi_.primitiveFieldRef() = blending_->value(theta.primitiveField());
     phi_.correctBoundaryConditions();
 }
 
@@ -745,7 +839,7 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::cacheFields
     const scalar dt = this->owner().db().time().deltaTValue();
 
     gather(dt);
-    packing();
+    packing(dt);
     weight();
     blend();
     if (packedDamping_)

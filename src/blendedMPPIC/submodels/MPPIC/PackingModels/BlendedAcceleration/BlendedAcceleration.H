@@ -52,6 +52,12 @@ Description
     radius and velocity spread: the slip between the types is damped, the
     mixture's velocity fluctuations about each type's mean are not, and
     every cell keeps its particle momentum (BAM::typeExchange).
+    Option packingMeasure (our addition, default cell; a candidate of issue
+    38, not used by the tutorials): hold takes phi of a held theta that
+    rises with the cell's theta at once and relaxes towards it over tau
+    when it falls (BAM::holdPacking), so that a cell keeps its emulsion's
+    packing for about tau after a bubble has passed; written as
+    <cloud>:thetaHoldBAM and read on a restart.
     Option faceCrossingLimit (inner implicit or boundedImplicit model only,
     default off): in the correction pass no more particle volume crosses a
     cell face than the correction's face flux carries, theta phi dt
@@ -115,6 +121,11 @@ Usage
         faceCrossingLimit off;          // on: no more volume across a face
                                         // than its correction flux carries
                                         // (default off; inner implicit)
+        packingMeasure                  // optional (default cell): the
+        {                               // theta phi is taken of: cell |
+            type        hold;           // hold (tau [s]: held for about
+            tau         0.05;           // tau after it falls)
+        }
         typeExchange                    // optional (default none): each
         {                               // type's cell-mean velocity relaxes
             type        collision;      // towards the cell's: none |
@@ -205,6 +216,15 @@ public:
 
     static const Enum<exchange> exchangeNames;
 
+    //- The packing phi is taken of (packingMeasure, hold: our addition)
+    enum class measure
+    {
+        cell,
+        hold
+    };
+
+    static const Enum<measure> measureNames;
+
 
 private:
 
@@ -228,6 +248,16 @@ private:
         scalar exchangeTau_;
         scalar exchangeThetaMin_;
         scalar exchangeE_;
+
+        //- packingMeasure: cell or hold, and hold's time tau
+        measure measure_;
+        scalar holdTau_;
+
+        //- The held theta of each cell (hold only), read on a restart
+        autoPtr<volScalarField> thetaHold_;
+
+        //- thetaHold_ holds a state (read, or after a first step)
+        bool holdValid_;
 
         //- The inner packing model (contact stress)
         autoPtr<PackingModel<CloudType>> inner_;
@@ -301,6 +331,10 @@ private:
         //- Read the optional typeExchange dictionary
         void readExchange();
 
+        //- Read the optional packingMeasure dictionary; for hold, the held
+        //  theta of the start time when it was written
+        void readMeasure();
+
         //- The implicit scheme and the packed damping need each parcel's
         //  drag coefficient over the step (recorded in the linear track)
         bool needsDrag() const
@@ -317,10 +351,12 @@ private:
             void gather(const scalar dt);
 
             //- The packing phi is a function of: theta_, the cell's
-            //  particle volume fraction
-            void packing();
+            //  particle volume fraction, and for hold the held theta
+            //  (BAM::holdPacking)
+            void packing(const scalar dt);
 
-            //- The blending weight of each cell: phi_ = phi(theta_)
+            //- The blending weight of each cell: phi_ = phi(theta_), or
+            //  phi(held theta)
             void weight();
 
             //- The blend's correction of each parcel (work_.corr), split

@@ -1,0 +1,62 @@
+"""What each validation study cost when it last ran to the end: the table
+validation/costs.md, one row per entry point and arguments, written by the
+study itself (etc/caseFunctions, on exit 0):
+
+    python3 -m blendedMPPIC.costs record ENTRY ARGS CPU WALL
+
+ENTRY is the entry point's path under validation/, ARGS its arguments as
+it was called (empty: its defaults, which reproduce its committed result),
+CPU the seconds of CPU of the study and everything it waited for (bash's
+`times`), WALL its wall-clock seconds.  A new row replaces the one of the
+same entry and arguments.  The docs take the table from there
+(docs.py: 'table validation/costs.md')."""
+import os
+import sys
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+TABLE = os.environ.get("BLENDEDMPPIC_COSTS") or os.path.join(ROOT, "validation", "costs.md")
+HEADER = ["study", "arguments", "CPU [s]", "wall [s]", "CPU / wall"]
+TITLE = ("# What each study cost when it last ran to the end\n\n"
+         "Written by the studies themselves (etc/caseFunctions, "
+         "python/blendedMPPIC/costs.py) when they end without error: CPU of the "
+         "study and of every run it waited for, and wall time, on this project's "
+         "2-core machines. Arguments: as called; '(defaults)' is the run that "
+         "reproduces the committed result.\n")
+
+
+def read():
+    rows = []
+    if os.path.isfile(TABLE):
+        for line in open(TABLE):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if line.startswith("|") and len(cells) == len(HEADER) and cells[0] not in (
+                    HEADER[0], "---"):
+                rows.append(cells)
+    return rows
+
+
+def record(entry, args, cpu, wall):
+    if float(wall) <= 0 or float(cpu) < 0:
+        raise SystemExit("costs: CPU %s s, wall %s s: not a run" % (cpu, wall))
+    args = "`%s`" % args if args.strip() else "(defaults)"
+    row = ["`%s`" % entry, args, "%.3g" % float(cpu), "%.3g" % float(wall),
+           "%.2f" % (float(cpu)/float(wall))]
+    rows = [r for r in read() if (r[0], r[1]) != (row[0], row[1])] + [row]
+    rows.sort(key=lambda r: (r[0], r[1] != "(defaults)", r[1]))
+    lines = [TITLE, "| " + " | ".join(HEADER) + " |", "|" + "---|"*len(HEADER)]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    tmp = TABLE + ".new.%d" % os.getpid()
+    with open(tmp, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, TABLE)
+
+
+def main():
+    if len(sys.argv) != 6 or sys.argv[1] != "record":
+        print(__doc__.split("\n\n")[1], file=sys.stderr)
+        sys.exit(2)
+    record(*sys.argv[2:])
+
+
+if __name__ == "__main__":
+    main()
