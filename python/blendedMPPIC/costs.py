@@ -8,13 +8,17 @@ ENTRY is the entry point's path under validation/, ARGS its arguments as
 it was called (empty: its defaults, which reproduce its committed result),
 CPU the seconds of CPU of the study and everything it waited for (bash's
 `times`), WALL its wall-clock seconds.  A new row replaces the one of the
-same entry and arguments.  The docs take the table from there
+same entry and arguments.  A study that took less than MIN_CPU seconds of
+CPU (10; BLENDEDMPPIC_COSTS_MIN overrides) made no runs, only its table
+from the runs already there, and is not recorded: it would hide what the
+runs cost.  The docs take the table from there
 (docs.py: 'table validation/costs.md')."""
 import os
 import sys
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TABLE = os.environ.get("BLENDEDMPPIC_COSTS") or os.path.join(ROOT, "validation", "costs.md")
+MIN_CPU = float(os.environ.get("BLENDEDMPPIC_COSTS_MIN") or 10)
 HEADER = ["study", "arguments", "CPU [s]", "wall [s]", "CPU / wall"]
 TITLE = ("# What each study cost when it last ran to the end\n\n"
          "Written by the studies themselves (etc/caseFunctions, "
@@ -38,6 +42,10 @@ def read():
 def record(entry, args, cpu, wall):
     if float(wall) <= 0 or float(cpu) < 0:
         raise SystemExit("costs: CPU %s s, wall %s s: not a run" % (cpu, wall))
+    if float(cpu) < MIN_CPU:
+        print("costs: %s took %.3g s of CPU (< %g): a table remade, not recorded"
+              % (entry, float(cpu), MIN_CPU))
+        return
     args = "`%s`" % args if args.strip() else "(defaults)"
     row = ["`%s`" % entry, args, "%.3g" % float(cpu), "%.3g" % float(wall),
            "%.2f" % (float(cpu)/float(wall))]

@@ -1,0 +1,200 @@
+"""Issue 38's rule for choosing a mechanism of re-mixing with bubbling
+(doc/findings.md, 'Re-mixing with bubbling: the rule'), evaluated on the
+runs of validation/remixing/Allvalidate:
+
+    python3 -m blendedMPPIC.remixing RUNDIR CANDIDATES DEMDIR BENCHMARK OUT.md
+
+RUNDIR/<candidate>/ holds its runs (c1-U<U>, c2-U<U>, c3-U<U>, c4-*,
+c5-*), CANDIDATES the list (NAME|EDITS|what), DEMDIR scene 1's CFD-DEM
+folder (data/dem-U<U>, window), BENCHMARK the benchmark's results.dat.
+Each criterion is pass, fail, or not run (a run missing); a run that did
+not end fails its criterion.  The pick: of the candidates that pass 2-7,
+the least criterion 1; none, if no candidate passes them all."""
+import os
+import sys
+
+import numpy as np
+
+from blendedMPPIC import segregationData as s
+from blendedMPPIC.compareRuns import profileRms, summarise
+
+C1_U = ("1.1", "1.25", "1.4", "1.8")
+C2_U = ("1.5", "1.8", "2.0", "2.3", "2.6", "3.0")
+C3_U = ("0.15", "0.25", "0.4")
+C5 = (("glassIron", 3.0), ("Goldschmidt", 2.0))
+C5_VARIANTS = ("cells2", "pppHalf", "pppTwice")
+
+
+class Missing(Exception):
+    pass
+
+
+def run(case, t0, t1=float("inf")):
+    """summarise() of a run that ended; Missing if it is not there, a
+    summary with 'ended' False if it stopped."""
+    if not os.path.isdir(case):
+        raise Missing(case)
+    try:
+        r = summarise(os.path.basename(case), case, t0, t1)
+    except Exception:
+        raise Missing(case)
+    r["ended"] = s.ended(case)
+    return r
+
+
+def verdict(ok):
+    return {True: "pass", False: "**fail**", None: "not run"}[ok]
+
+
+def criterion1(d, dem):
+    rms = []
+    for U in C1_U:
+        ref = os.path.join(dem, "data", "dem-U%s" % U)
+        if not os.path.isdir(ref):
+            raise Missing(ref)
+        r = run(os.path.join(d, "c1-U%s" % U), 2.0, 5.0)
+        if not r["ended"]:
+            return False, "did not end at %s m/s" % U
+        rms.append(profileRms(r, summarise("DEM", ref, s.demWindow(dem, U))))
+    return True, "layer rms %s; mean **%.3f**" % (
+        " / ".join("%.3f" % x for x in rms), np.mean(rms)), float(np.mean(rms))
+
+
+def criterion2(d):
+    M = []
+    for U in C2_U:
+        r = run(os.path.join(d, "c2-U%s" % U), 2.0)
+        if not r["ended"]:
+            return False, "did not end at %s m/s" % U
+        M.append(r["M"])
+    k = int(np.argmin(M))
+    least = float(C2_U[k])
+    rise = M[-1] - M[k]
+    ok = 1.8 <= least <= 2.6 and rise >= 0.15
+    return ok, "M %s at %s m/s; least at %s, M(3.0) − least %+.3f" % (
+        " / ".join("%.3f" % m for m in M), " / ".join(C2_U), C2_U[k], rise)
+
+
+def criterion3(d):
+    parts, ok = [], True
+    for U in C3_U:
+        r = run(os.path.join(d, "c3-U%s" % U), 3.0)
+        if not r["ended"]:
+            return False, "did not end at %s m/s" % U
+        low = r["profile"][0]
+        ok &= r["M"] < 1 and low >= 0.9
+        parts.append("%.3f, %.2f" % (r["M"], low))
+    return ok, "M, lowest layer's iron: %s at %s m/s" % ("; ".join(parts), " / ".join(C3_U))
+
+
+def criterion4(d):
+    checks = (("A2mixed", 0.0, 0.4), ("A2mixed", 0.0, 1.0), ("A2layered", 0.0, 1.0),
+              ("A3", 0.8, 2.0), ("A3", 0.8, 5.0))
+    parts, ok = [], True
+    for name, t0, t1 in checks:
+        case = os.path.join(d, "c4-" + name)
+        if not os.path.isdir(case):
+            raise Missing(case)
+        if not s.ended(case):
+            return False, "%s did not end" % name
+        r = s.drift(case, t0, t1)
+        ok &= bool(r["drift"] <= r["tol"])
+        parts.append("%s %g–%g s: %.3f (bound %.3f)" % (name, t0, t1, r["drift"], r["tol"]))
+    return ok, "profile moves " + "; ".join(parts)
+
+
+def criterion5(d):
+    parts, ok = [], True
+    for scene, t0 in C5:
+        base = run(os.path.join(d, "c5-%s-base" % scene), t0)
+        if not base["ended"]:
+            return False, "%s base did not end" % scene
+        for v in C5_VARIANTS:
+            r = run(os.path.join(d, "c5-%s-%s" % (scene, v)), t0)
+            if not r["ended"]:
+                return False, "%s %s did not end" % (scene, v)
+            dM = r["M"] - base["M"]
+            ok &= abs(dM) <= 0.05
+            parts.append("%s %s %+.3f" % (scene, v, dM))
+    return ok, "ΔM against the tutorial: " + "; ".join(parts)
+
+
+def criterion7(name, bench):
+    """BAM split with the candidate's edits against BAM split at 1e5 parcels:
+    the benchmark's rows of model <name> (best of its rounds)."""
+    if name == "bam":
+        return True, "BAM split itself"
+    best = {}
+    if os.path.isfile(bench):
+        for line in open(bench):
+            w = line.split()
+            if len(w) >= 5 and w[0] == "1e5":
+                best[w[2]] = min(best.get(w[2], np.inf), float(w[4]))
+    if name not in best or "split" not in best:
+        raise Missing("benchmark row %s at 1e5" % name)
+    ratio = best[name]/best["split"]
+    return ratio <= 1.05, "%.3f of BAM split's time per step at 1e5 parcels" % ratio
+
+
+def evaluate(d, name, dem, bench):
+    row = {}
+    for k, f in (("1", lambda: criterion1(d, dem)), ("2", lambda: criterion2(d)),
+                 ("3", lambda: criterion3(d)), ("4", lambda: criterion4(d)),
+                 ("5", lambda: criterion5(d)), ("7", lambda: criterion7(name, bench))):
+        try:
+            row[k] = f()
+        except Missing as e:
+            row[k] = (None, "not run (%s)" % os.path.relpath(str(e)))
+    row["6"] = (True, "one set of edits in every case")
+    return row
+
+
+def main():
+    if len(sys.argv) != 6:
+        print(__doc__.split("\n\n")[1], file=sys.stderr)
+        sys.exit(2)
+    rundir, cands, dem, bench, out = sys.argv[1:]
+    names = []
+    for line in open(cands):
+        if line.strip() and not line.startswith("#"):
+            w = line.rstrip("\n").split("|")
+            names.append((w[0], w[1], w[2] if len(w) > 2 else ""))
+    rows = {n: evaluate(os.path.join(rundir, n), n, dem, bench) for n, _, _ in names}
+
+    lines = ["# Issue 38's rule applied: every candidate against every criterion", "",
+             "The rule: `doc/findings.md`, 'Re-mixing with bubbling: the rule', written "
+             "before these runs. Runs and this table: `validation/remixing/Allvalidate` "
+             "(python/blendedMPPIC/remixing.py). Criterion 1 ranks; 2–7 pass or fail.", "",
+             "| candidate | edits | " + " | ".join("%s" % k for k in "1234567") + " |",
+             "|---|---|" + "---|"*7]
+    for n, e, _ in names:
+        r = rows[n]
+        lines.append("| `%s` | %s | " % (n, "`%s`" % e if e else "(none)") + " | ".join(
+            ("%s: %s" % (verdict(r[k][0]), r[k][1]) if r[k][0] is not None else r[k][1])
+            if k != "1" else
+            ("%s" % r[k][1] if r[k][0] is not None else r[k][1]) for k in "1234567") + " |")
+    passing = [n for n, _, _ in names
+               if all(rows[n][k][0] is True for k in "234567") and len(rows[n]["1"]) > 2]
+    unknown = [n for n, _, _ in names if any(rows[n][k][0] is None for k in "1234567")]
+    lines.append("")
+    lines.append("Criteria: 1 scene 1 against the CFD-DEM (mean layer rms over %s m/s); "
+                 "2 scene 2's least M at 1.8–2.6 m/s and M(3.0) at least 0.15 above it; "
+                 "3 scene 3 glass up with an iron-rich lowest layer (≥ 0.9) at %s m/s; "
+                 "4 A2 (mixed, layered) and A3 within their bounds; 5 |ΔM| ≤ 0.05 on "
+                 "twice the cells and half and twice the particles a parcel; 6 one setting; "
+                 "7 cost ≤ 1.05 of BAM split at 1e5 parcels."
+                 % (" / ".join(C1_U), " / ".join(C3_U)))
+    lines.append("")
+    if passing:
+        best = min(passing, key=lambda n: rows[n]["1"][2])
+        lines.append("**Pick: `%s`** (of those passing 2–7: %s)." % (best, ", ".join(passing)))
+    elif unknown:
+        lines.append("No pick yet: runs missing for %s." % ", ".join(unknown))
+    else:
+        lines.append("**No candidate meets the rule.** Each fails the criteria marked above.")
+    open(out, "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
