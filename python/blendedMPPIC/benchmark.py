@@ -41,6 +41,10 @@ def main():
         mem[(N, m)] = max(mem[(N, m)], int(kb))
     Ns = sorted(parcels)
     models = [m for m in LABEL if any((N, m) in t for N in Ns)]
+    # issue 38's candidates (Allvalidate's CANDIDATES): BAM split with their edits
+    models += sorted({m for (_, m) in t} - set(LABEL))
+    for m in models:
+        LABEL.setdefault(m, "BAM split + candidate %s (validation/remixing)" % m)
 
     lines = [
         "# Cost of the packing models (3-D bubbling binary bed, serial)",

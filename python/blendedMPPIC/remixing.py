@@ -29,16 +29,30 @@ class Missing(Exception):
     pass
 
 
+def stopped(case):
+    """The run stopped before its end: a fatal error, the solver's guard, or
+    watchRun's DIVERGED line in its log (a run without them that has not
+    ended is still running, or was cut off, and counts as missing)."""
+    log = s.solver_log(case)
+    if not os.path.isfile(log):
+        return False
+    text = open(log, errors="replace").read()
+    return "FOAM FATAL" in text or "DIVERGED" in text or s.stoppedByGuard(case)
+
+
 def run(case, t0, t1=float("inf")):
-    """summarise() of a run that ended; Missing if it is not there, a
-    summary with 'ended' False if it stopped."""
+    """summarise() of a run that ended; a summary with 'ended' False if it
+    stopped on an error; Missing if it is not there or not finished."""
     if not os.path.isdir(case):
         raise Missing(case)
+    ended = s.ended(case)
+    if not ended and not stopped(case):
+        raise Missing(case + ", not finished")
     try:
         r = summarise(os.path.basename(case), case, t0, t1)
-    except Exception:
+    except (Exception, SystemExit):
         raise Missing(case)
-    r["ended"] = s.ended(case)
+    r["ended"] = ended
     return r
 
 
@@ -96,6 +110,8 @@ def criterion4(d):
         if not os.path.isdir(case):
             raise Missing(case)
         if not s.ended(case):
+            if not stopped(case):
+                raise Missing(case + ", not finished")
             return False, "%s did not end" % name
         r = s.drift(case, t0, t1)
         ok &= bool(r["drift"] <= r["tol"])
