@@ -40,6 +40,16 @@ def stopped(case):
     return "FOAM FATAL" in text or "DIVERGED" in text or s.stoppedByGuard(case)
 
 
+def why(case):
+    """The first line of the fatal error that stopped a run, if any."""
+    log = s.solver_log(case)
+    lines = open(log, errors="replace").read().split("\n") if os.path.isfile(log) else []
+    for i, l in enumerate(lines):
+        if "FOAM FATAL" in l:
+            return next((m.strip() for m in lines[i + 1:] if m.strip()), "")
+    return ""
+
+
 def run(case, t0, t1=float("inf")):
     """summarise() of a run that ended; a summary with 'ended' False if it
     stopped on an error; Missing if it is not there or not finished."""
@@ -48,6 +58,9 @@ def run(case, t0, t1=float("inf")):
     ended = s.ended(case)
     if not ended and not stopped(case):
         raise Missing(case + ", not finished")
+    if not ended and why(case):
+        # stopped at start-up: nothing to summarise
+        return dict(ended=False, why=why(case))
     try:
         r = summarise(os.path.basename(case), case, t0, t1)
     except (Exception, SystemExit):
@@ -128,7 +141,8 @@ def criterion5(d):
         for v in C5_VARIANTS:
             r = run(os.path.join(d, "c5-%s-%s" % (scene, v)), t0)
             if not r["ended"]:
-                return False, "%s %s did not end" % (scene, v)
+                return False, "%s %s did not end%s" % (
+                    scene, v, (": " + r["why"]) if r.get("why") else "")
             dM = r["M"] - base["M"]
             ok &= abs(dM) <= 0.05
             parts.append("%s %s %+.3f" % (scene, v, dM))
