@@ -59,20 +59,6 @@ def lastTime(case):
     return t
 
 
-def failure(case):
-    """What stopped a run that did not end: the guard, a floating point
-    exception, another fatal error, or None (still running)."""
-    with open(os.path.join(case, "log.blendedMPPICFoam"), errors="replace") as f:
-        text = f.read()
-    if "above maxParcelSpeed" in text:
-        return "blew up (guard)"
-    if re.search(r"^Floating point exception", text, re.M):
-        return "floating point exception"
-    if "FOAM FATAL" in text:
-        return "fatal error"
-    return None
-
-
 def meanM(case, t0, t1):
     try:
         s = sd.segregation(case)
@@ -102,7 +88,7 @@ def main():
             b = sd.blowups(c)
             guard = sd.stoppedByGuard(c)
             t = lastTime(c)
-            why = None if sd.ended(c) else failure(c)
+            why = None if sd.ended(c) else sd.failure(c, "log.blendedMPPICFoam")
             if sd.ended(c):
                 how = "ran to %.4g s" % t
             elif why:

@@ -16,6 +16,8 @@ runs cost.  The docs take the table from there
 import os
 import sys
 
+from blendedMPPIC.docs import markdown_tables
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TABLE = os.environ.get("BLENDEDMPPIC_COSTS") or os.path.join(ROOT, "validation", "costs.md")
 MIN_CPU = float(os.environ.get("BLENDEDMPPIC_COSTS_MIN") or 10)
@@ -29,14 +31,11 @@ TITLE = ("# What each study cost when it last ran to the end\n\n"
 
 
 def read():
-    rows = []
-    if os.path.isfile(TABLE):
-        for line in open(TABLE):
-            cells = [c.strip() for c in line.strip().strip("|").split("|")]
-            if line.startswith("|") and len(cells) == len(HEADER) and cells[0] not in (
-                    HEADER[0], "---"):
-                rows.append(cells)
-    return rows
+    """The rows of the table, as markdown_tables reads them."""
+    if not os.path.isfile(TABLE):
+        return []
+    tables = markdown_tables(open(TABLE).read())
+    return tables[0][1] if tables else []
 
 
 def record(entry, args, cpu, wall):

@@ -30,24 +30,13 @@ class Missing(Exception):
 
 
 def stopped(case):
-    """The run stopped before its end: a fatal error, the solver's guard, or
+    """The run stopped before its end: segregationData.failure, or
     watchRun's DIVERGED line in its log (a run without them that has not
     ended is still running, or was cut off, and counts as missing)."""
+    if s.failure(case):
+        return True
     log = s.solver_log(case)
-    if not os.path.isfile(log):
-        return False
-    text = open(log, errors="replace").read()
-    return "FOAM FATAL" in text or "DIVERGED" in text or s.stoppedByGuard(case)
-
-
-def why(case):
-    """The first line of the fatal error that stopped a run, if any."""
-    log = s.solver_log(case)
-    lines = open(log, errors="replace").read().split("\n") if os.path.isfile(log) else []
-    for i, l in enumerate(lines):
-        if "FOAM FATAL" in l:
-            return next((m.strip() for m in lines[i + 1:] if m.strip()), "")
-    return ""
+    return os.path.isfile(log) and "DIVERGED" in open(log, errors="replace").read()
 
 
 def run(case, t0, t1=float("inf")):
@@ -58,9 +47,10 @@ def run(case, t0, t1=float("inf")):
     ended = s.ended(case)
     if not ended and not stopped(case):
         raise Missing(case + ", not finished")
-    if not ended and why(case):
+    why = "" if ended else s.fatalMessage(case)
+    if why:
         # stopped at start-up: nothing to summarise
-        return dict(ended=False, why=why(case))
+        return dict(ended=False, why=why)
     try:
         r = summarise(os.path.basename(case), case, t0, t1)
     except (Exception, SystemExit):

@@ -4,6 +4,7 @@ Restarts add a folder per start time: the rows of all folders are joined in
 time order, a later start replacing the rows it repeats."""
 import glob
 import os
+import re
 
 import numpy as np
 
@@ -251,6 +252,34 @@ def stoppedByGuard(case, log=None):
         return False
     with open(path, errors="replace") as f:
         return any("above maxParcelSpeed" in line for line in f)
+
+
+def failure(case, log=None):
+    """What stopped a run that did not end: the guard, a floating point
+    exception, another fatal error, or None (still running, or cut off)."""
+    path = _log_path(case, log)
+    if not os.path.isfile(path):
+        return None
+    with open(path, errors="replace") as f:
+        text = f.read()
+    if "above maxParcelSpeed" in text:
+        return "blew up (guard)"
+    if re.search(r"^Floating point exception", text, re.M):
+        return "floating point exception"
+    if "FOAM FATAL" in text:
+        return "fatal error"
+    return None
+
+
+def fatalMessage(case, log=None):
+    """The first line of the message of the fatal error in a run's log, or
+    an empty string."""
+    path = _log_path(case, log)
+    lines = open(path, errors="replace").read().split("\n") if os.path.isfile(path) else []
+    for i, line in enumerate(lines):
+        if "FOAM FATAL" in line:
+            return next((m.strip() for m in lines[i + 1:] if m.strip()), "")
+    return ""
 
 
 def blowupNote(runs):

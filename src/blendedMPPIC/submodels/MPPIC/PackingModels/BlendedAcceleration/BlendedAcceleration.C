@@ -237,30 +237,21 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::readMeasure()
         return;
     }
 
-    // A restart goes on from the held theta it wrote; a new run starts it
-    // at its first step's theta
-    const fvMesh& mesh = this->owner().mesh();
+    // A restart goes on from the held theta it wrote.  A new run starts it
+    // at zero, which its first step's max(theta, (1 - a) theta) makes that
+    // step's theta
     IOobject io(outputIO(this->owner(), "thetaHoldBAM"));
-    io.readOpt() = IOobject::MUST_READ;
-    holdValid_ = io.typeHeaderOk<volScalarField>(true);
-    if (holdValid_)
-    {
-        thetaHold_.reset(new volScalarField(io, mesh));
-    }
-    else
-    {
-        io.readOpt() = IOobject::NO_READ;
-        thetaHold_.reset
+    io.readOpt() = IOobject::READ_IF_PRESENT;
+    thetaHold_.reset
+    (
+        new volScalarField
         (
-            new volScalarField
-            (
-                io,
-                mesh,
-                dimensionedScalar(dimless, Zero),
-                zeroGradientFvPatchScalarField::typeName
-            )
-        );
-    }
+            io,
+            this->owner().mesh(),
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
 }
 
 
@@ -370,7 +361,6 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     measure_(measure::cell),
     holdTau_(0),
     thetaHold_(),
-    holdValid_(false),
     inner_(newInner(coeffs_, owner)),
     stock_(newStockInner()),
     innerWallImpulse_(parcelRequests::of(inner_()).keepWallImpulse()),
@@ -587,11 +577,6 @@ void Foam::PackingModels::BlendedAcceleration<CloudType>::packing
     if (measure_ == measure::hold)
     {
         volScalarField& hold = thetaHold_();
-        if (!holdValid_)
-        {
-            hold.primitiveFieldRef() = theta_.primitiveField();
-            holdValid_ = true;
-        }
         BAM::holdPacking
         (
             theta_.primitiveField(), Foam::exp(-dt/holdTau_), hold.primitiveFieldRef()

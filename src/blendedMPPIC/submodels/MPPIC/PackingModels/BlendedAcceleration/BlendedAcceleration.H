@@ -256,9 +256,6 @@ private:
         //- The held theta of each cell (hold only), read on a restart
         autoPtr<volScalarField> thetaHold_;
 
-        //- thetaHold_ holds a state (read, or after a first step)
-        bool holdValid_;
-
         //- The inner packing model (contact stress)
         autoPtr<PackingModel<CloudType>> inner_;
 
@@ -332,7 +329,7 @@ private:
         void readExchange();
 
         //- Read the optional packingMeasure dictionary; for hold, the held
-        //  theta of the start time when it was written
+        //  theta of the start time when it was written, else zero
         void readMeasure();
 
         //- The implicit scheme and the packed damping need each parcel's
