@@ -30,8 +30,29 @@ Description
     digit (test/stockIdentity).  It stops with a FatalError when a parcel
     moves faster than maxParcelSpeed (m/s, in the cloud's solution
     dictionary, default 1000): the cloud blew up (test/blowUpGuard).  The
-    gas equations (createFields.H, UcEqn.H, pEqn.H, ...) are taken
-    unchanged from $FOAM_SOLVERS/lagrangian/DPMFoam.
+    gas fields (createFields.H, ...) are DPMFoam's
+    ($FOAM_SOLVERS/lagrangian/DPMFoam); its momentum and pressure
+    equations (UcEqn.H, pEqn.H) are DPMFoam's with one choice added, how
+    the face fluxes weight the cells' momentum coefficients
+    (faceMomentum.H): with DPMFoam's weighting a packed cell next to a
+    dilute one puts part of its drag in no face's pressure gradient, and a
+    bubbling bed's pressure drop falls short of the force the gas gives
+    the parcels (6 % of the weight in scene 3; test/gasMomentum).
+
+Usage
+    In system/fvSolution:
+    \verbatim
+    PIMPLE
+    {
+        ...
+        faceMomentum    on;     // default off: DPMFoam's face fluxes
+    }
+    \endverbatim
+    In constant/kinematicCloudProperties, solution:
+    \verbatim
+    carrierVelocity     flux;   // default cell (carrierVelocity.H)
+    maxParcelSpeed      1000;   // m/s
+    \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
@@ -82,6 +103,7 @@ int main(int argc, char *argv[])
         );
 
     #include "carrierVelocity.H"
+    #include "faceMomentum.H"
 
     // DPMFoam's equations keep no old time of alpha_c, so a run's first
     // step has ddt(alpha_c) = 0.  Right at t = 0, where the bed appears in
