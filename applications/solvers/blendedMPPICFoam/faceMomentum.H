@@ -4,14 +4,14 @@
 //                      1/A and of their (1/A) F (default)
 //   faceMomentum on;   the face takes the mean of its cells' A, F and H,
 //                      then divides: as twoPhaseEulerFoam's faceMomentum
-// A holds the implicit drag.  Between a packed cell and a dilute one, 1/A
-// differs tenfold and more, so DPMFoam's face pressure gradient is nearly
-// the dilute cell's alone: half the packed cell's drag on the gas is in no
-// face's pressure gradient.  The bed's pressure drop is then short of the
-// force the gas gives the parcels by about half a cell's drag per
-// interface, which a bed's top and every bubble is.  With the means of A,
-// F and H each cell gives half of its force to each of its faces, so the
-// pressure drop across a column is the sum of the cells' forces.
+// A holds the implicit drag.  DPMFoam's face pressure gradient is the two
+// cells' net forces weighted by their 1/A: between a packed cell of fine
+// particles and a dilute one it is nearly the dilute cell's alone, and part
+// of the packed cell's drag is in no face's pressure gradient (scene 3's
+// pressure drop is 0.06 of the bed's weight short of the gas's force on the
+// parcels).  With the means of A, F and H each cell gives half of its force
+// to each of its faces.  Off by default: it opens 0.004 of the weight in
+// scene 2 (doc/findings.md, 'The gas's face fluxes').
 const bool faceMomentum = readSwitch(pimple.dict(), "faceMomentum");
 Info<< "Gas face fluxes from the mean of the cells' "
     << (faceMomentum ? "A, F and H" : "1/A and F/A")
