@@ -38,17 +38,22 @@ def read(case, name="momentumBudget", cloud="kinematicCloud"):
     return names, segregationData.read_table(case, "budget.dat", cloud, name)
 
 
-def window(case, t0=0.0, t1=np.inf, name="momentumBudget", blocks=10):
-    """{column: (mean, standard error)} over t0 < t <= t1."""
+def rows(case, t0=0.0, t1=np.inf, name="momentumBudget", blocks=10):
+    """{column: its rows over t0 < t <= t1} (Time left out), at least blocks
+    rows: for what the means of window do not give, such as a difference of
+    two columns row by row (dp - gas, the gas side's residual)."""
     names, a = read(case, name)
     w = (a[:, 0] > t0) & (a[:, 0] <= t1 + 1e-9)
     if w.sum() < blocks:
         raise SystemExit("%s: %d rows in (%g, %g], fewer than %d"
                          % (case, w.sum(), t0, t1, blocks))
-    out = {}
-    for i, n in enumerate(names[1:], 1):
-        out[n] = segregationData.block_mean(a[w, i], blocks)
-    return out
+    return {n: a[w, i] for i, n in enumerate(names[1:], 1)}
+
+
+def window(case, t0=0.0, t1=np.inf, name="momentumBudget", blocks=10):
+    """{column: (mean, standard error)} over t0 < t <= t1."""
+    return {n: segregationData.block_mean(x, blocks)
+            for n, x in rows(case, t0, t1, name, blocks).items()}
 
 
 def markdown(cases, t0, t1, title=""):

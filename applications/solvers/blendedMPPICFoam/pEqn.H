@@ -1,14 +1,15 @@
 // DPMFoam's pressure corrector (v1912, pEqn.H), with the face flux of
 // H/A taken as faceMomentum.H says
 {
-    volVectorField HbyA(constrainHbyA(rAUc*UcEqn.H(), Uc, p));
+    const volVectorField H(UcEqn.H());
+    volVectorField HbyA(constrainHbyA(rAUc*H, Uc, p));
 
     surfaceScalarField phiHbyA
     (
         "phiHbyA",
         (
             faceMomentum
-          ? rAUcf*fvc::flux(UcEqn.H())
+          ? rAUcf*fvc::flux(H)
           : fvc::flux(HbyA)
         )
       + alphacf*rAUcf*fvc::ddtCorr(Uc, phic)
