@@ -6,12 +6,15 @@ correction leaves alone), the end position z1 and velocity U1z at <time>.
 A parcel that the correction move did not take to a wall moved straight:
 z1 = z0 + dt U1z.  One that hit the bottom wall (rebound e) and kept the
 rebound ends at z1 = dt U1z - e z0 with U1z > 0; if it lost the rebound
-(v1912), U1z still points into the wall: z0 + dt U1z < 0.
+(v1912), U1z still points into the wall: z0 + dt U1z < 0; if the wall
+absorbed the correction (wallImpulse absorb), it ends at the wall at rest,
+z1 = 0 and U1z = 0.
 
     wallImpulseCheck.py <case> <time> <dt> <e> <tol>
 
 Prints: parcels, straight, kept (mirror formula within tol), lost
-(z0 + dt U1z < -tol), other, and the largest residual of each group."""
+(z0 + dt U1z < -tol), other, absorbed (|z1| and dt |U1z| within tol), and
+the largest residual of each group."""
 import sys
 import os
 import glob
@@ -39,11 +42,15 @@ rKept = np.abs(z1 - (dt*u - e*z0))
 straight = rStraight <= tol
 kept = ~straight & (rKept <= tol) & (u > 0)
 lost = ~straight & (z0 + dt*u < -tol)
-other = ~(straight | kept | lost)
+rAbsorbed = np.maximum(np.abs(z1), dt*np.abs(u))
+absorbed = ~straight & (rAbsorbed <= tol)
+other = ~(straight | kept | lost | absorbed)
 mx = lambda r, m: r[m].max() if m.any() else 0.0
 print("%d parcels: %d straight (max residual %.3g m), %d kept the rebound "
-      "(max residual %.3g m), %d lost it (z0 + dt U1z down to %.3g m), %d other"
+      "(max residual %.3g m), %d lost it (z0 + dt U1z down to %.3g m), %d other, "
+      "%d absorbed at the wall (max residual %.3g m)"
       % (len(z0), straight.sum(), mx(rStraight, straight), kept.sum(),
          mx(rKept, kept), lost.sum(), (z0 + dt*u)[lost].min() if lost.any() else 0,
-         other.sum()))
-print("counts %d %d %d %d" % (straight.sum(), kept.sum(), lost.sum(), other.sum()))
+         other.sum(), absorbed.sum(), mx(rAbsorbed, absorbed)))
+print("counts %d %d %d %d %d" % (straight.sum(), kept.sum(), lost.sum(), other.sum(),
+                                 absorbed.sum()))

@@ -112,6 +112,25 @@ bool Foam::BlendedMPPICParcel<ParcelType>::correctionMove
 
 
 template<class ParcelType>
+void Foam::BlendedMPPICParcel<ParcelType>::absorbNormal(const vector& U0)
+{
+    // A correction is a displacement that relieves packing, not a
+    // collision: the wall takes its normal part instead of reflecting it,
+    // and no friction acts on its tangential part.  The face's normal and
+    // its motion from the particle (the cloud's patchData adds only the
+    // wall's tangential velocity, and instantiating it here would put a
+    // copy in the solver that the libraries' calls then bind to)
+    vector nw, Up;
+    this->patchData(nw, Up);
+    const scalar Un = (U0 - Up) & nw;
+    if (Un > 0)
+    {
+        this->U() = U0 - Un*nw;
+    }
+}
+
+
+template<class ParcelType>
 template<class TrackCloudType>
 bool Foam::BlendedMPPICParcel<ParcelType>::hitPatch
 (
@@ -119,26 +138,39 @@ bool Foam::BlendedMPPICParcel<ParcelType>::hitPatch
     trackingData& td
 )
 {
+    // In the correction move U holds the correction velocity (swapped)
+    const label patchi = this->patch();
+    const vector U0 = this->U();
+    const bool handled = ParcelType::hitPatch(cloud, td);
+
+    // wallImpulse absorb, where the patch interaction acted (not at a
+    // processor face)
+    if
+    (
+        handled
+     && td.part() == trackingData::tpCorrectTrack
+     && td.keepParticle
+     && this->active()
+     && parcelRequests::of(cloud.packingModel()).absorbWallCorrection()
+    )
+    {
+        absorbNormal(U0);
+    }
+
     patchImpulses* J =
         this->mesh().template getObjectPtr<patchImpulses>
         (
             patchImpulses::registryName(cloud.name())
         );
-    if (!J)
+    if (J)
     {
-        return ParcelType::hitPatch(cloud, td);
+        J->add
+        (
+            patchi,
+            td.part() == trackingData::tpCorrectTrack,
+            this->nParticle()*this->mass()*(U0 - this->U())
+        );
     }
-
-    // In the correction move U holds the correction velocity (swapped)
-    const label patchi = this->patch();
-    const vector U0 = this->U();
-    const bool handled = ParcelType::hitPatch(cloud, td);
-    J->add
-    (
-        patchi,
-        td.part() == trackingData::tpCorrectTrack,
-        this->nParticle()*this->mass()*(U0 - this->U())
-    );
     return handled;
 }
 

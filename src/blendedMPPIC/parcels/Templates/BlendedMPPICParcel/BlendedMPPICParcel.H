@@ -42,7 +42,10 @@ Description
     its bug 2935, 2018).  v1912's MPPICParcel sets U = (1 - f) UCorrect for
     the move and overwrites U afterwards: the rebound is lost, and a parcel
     that arrived from another processor moves by (1 - f)^2 of its
-    correction, not (1 - f).
+    correction, not (1 - f).  With wallImpulse absorb
+    (parcelRequests::absorbWallCorrection) the wall takes the correction's
+    normal component instead: the patch's rebound acts on collisions, and
+    a correction only relieves packing.
 
     With a momentumBudget function object, each patch interaction adds the
     momentum it takes from the parcel to the cloud's patchImpulses, by
@@ -242,7 +245,12 @@ public:
                 const scalar trackTime
             );
 
-            //- A patch interaction, its impulse added to the cloud's
+            //- In the correction move, a wall takes the normal part of
+            //  the correction velocity U0 (wallImpulse absorb)
+            void absorbNormal(const vector& U0);
+
+            //- A patch interaction (in the correction move, absorbed at
+            //  a wall when asked), its impulse added to the cloud's
             //  patchImpulses when a momentumBudget function object made
             //  them
             template<class TrackCloudType>

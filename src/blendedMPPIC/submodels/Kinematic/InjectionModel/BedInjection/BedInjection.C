@@ -97,12 +97,14 @@ void Foam::BedInjection<CloudType>::readTypes()
         pt.rho = readInRange(t, "rho", {0, 1e5, true, false});
         pt.fraction = readInRange(t, "fraction", {0, 1, true, false});
         // v1912 InjectionModel::inject silently drops parcels of fewer
-        // than one particle (and their mass)
+        // than minParticlesPerParcel particles (default 1), and their mass
+        const scalar nMin = this->minParticlesPerParcel_;
         pt.nParticle =
             readInRange
             (
-                t, "nParticle", {1, 1e12, false, false},
-                "(OpenFOAM drops parcels of fewer than one particle)"
+                t, "nParticle", {nMin, 1e12, false, false},
+                "(OpenFOAM drops parcels of fewer than minParticlesPerParcel"
+                " particles)"
             );
         sumFraction += pt.fraction;
         types.append(pt);

@@ -62,7 +62,8 @@ Usage
                 d           1.5e-3; // diameter [m], > 0
                 rho         2524;   // material density [kg/m3], > 0
                 fraction    0.5;    // share of the particle volume, (0, 1]
-                nParticle   5;      // particles per parcel, >= 1
+                nParticle   5;      // particles per parcel, >= the
+                                    // minParticlesPerParcel (default 1)
             }
             jetsam
             {

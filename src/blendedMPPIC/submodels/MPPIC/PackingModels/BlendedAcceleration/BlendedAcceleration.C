@@ -364,6 +364,7 @@ Foam::PackingModels::BlendedAcceleration<CloudType>::BlendedAcceleration
     inner_(newInner(coeffs_, owner)),
     stock_(newStockInner()),
     innerWallImpulse_(parcelRequests::of(inner_()).keepWallImpulse()),
+    innerWallAbsorb_(parcelRequests::of(inner_()).absorbWallCorrection()),
     blending_(),
     theta_
     (

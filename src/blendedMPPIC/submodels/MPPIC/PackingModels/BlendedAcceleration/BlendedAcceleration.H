@@ -266,6 +266,9 @@ private:
         //- The inner model's keepWallImpulse, asked once
         const bool innerWallImpulse_;
 
+        //- The inner model's absorbWallCorrection, asked once
+        const bool innerWallAbsorb_;
+
         //- phi(theta)
         autoPtr<BlendingFunction> blending_;
 
@@ -439,6 +442,12 @@ public:
         virtual bool keepWallImpulse() const
         {
             return innerWallImpulse_;
+        }
+
+        //- The inner model's answer (boundedImplicit's wallImpulse absorb)
+        virtual bool absorbWallCorrection() const
+        {
+            return innerWallAbsorb_;
         }
 };
 

@@ -24,6 +24,19 @@ License
 template<class CloudType>
 const Foam::Enum
 <
+    typename Foam::PackingModels::BoundedImplicit<CloudType>::wall
+>
+Foam::PackingModels::BoundedImplicit<CloudType>::wallNames
+({
+    { wall::off, "off" },
+    { wall::on, "on" },
+    { wall::absorb, "absorb" },
+});
+
+
+template<class CloudType>
+const Foam::Enum
+<
     typename Foam::PackingModels::BoundedImplicit<CloudType>::density
 >
 Foam::PackingModels::BoundedImplicit<CloudType>::densityNames
@@ -93,7 +106,14 @@ Foam::PackingModels::BoundedImplicit<CloudType>::BoundedImplicit
         readSubDict(dict, typeName + "Coeffs", "(packingModel " + typeName + ")")
     ),
     implicit_(newImplicit(coeffs_, owner)),
-    wallImpulse_(Foam::readSwitch(coeffs_, "wallImpulse", true)),
+    wallImpulse_
+    (
+        readChoice
+        (
+            coeffs_, "wallImpulse", wallNames,
+            "what the correction move does at a wall", wall::on
+        )
+    ),
     maxCo_
     (
         readInRange(coeffs_, "maxCorrectionCo", 0.5, allowedRange{0, 1, false, false})
@@ -136,7 +156,11 @@ Foam::PackingModels::BoundedImplicit<CloudType>::BoundedImplicit
     }
 
     Info<< "    Bounded implicit packing: wall impulse "
-        << (wallImpulse_ ? "kept" : "lost (v1912)")
+        << (
+               wallImpulse_ == wall::on ? "kept"
+             : wallImpulse_ == wall::absorb ? "absorbed (normal part)"
+             : "lost (v1912)"
+           )
         << ", max correction Courant number "
         << (maxCo_ > 0 ? Foam::name(maxCo_) : word("off"))
         << ", density "

@@ -27,6 +27,10 @@ Description
     - wallImpulse (default on): the correction move keeps a wall rebound
       (BlendedMPPICParcel::correctionMove; v1912 loses it, so a correction
       that pushes parcels into a wall piles them up in the wall cells).
+      absorb: the wall takes the correction's normal component and leaves
+      its tangential one, instead of the patch's rebound (e, mu), since a
+      correction relieves packing and is no collision (our choice);
+      off: v1912's.
     - maxCorrectionCo (default 0.5; 0 is off): no parcel's correction moves
       it more than this fraction of its cell's smallest width in a step,
       |UCorrect| dt <= Co delta_c, the direction kept.  However large the
@@ -84,7 +88,8 @@ Usage
             eps         1.0e-2;
         }
 
-        wallImpulse     on;             // keep wall rebounds (default on)
+        wallImpulse     on;             // on (default): keep the rebound
+                                        // absorb | off (v1912's)
         maxCorrectionCo 0.5;            // [0, 1], 0: off (default 0.5)
         densityAverage  volume;         // volume (default) | mass (v1912's)
         correctionLimitingMethod        // optional (default none)
@@ -128,6 +133,21 @@ class BoundedImplicit
     public parcelRequests,
     public innerPackingModel
 {
+public:
+
+    //- The correction move at a wall: v1912's (the rebound lost), the
+    //  patch interaction's rebound kept, or the normal part absorbed
+    enum class wall
+    {
+        off,
+        on,
+        absorb
+    };
+
+    static const Enum<wall> wallNames;
+
+private:
+
     // Private data
 
         //- The coefficients (boundedImplicitCoeffs)
@@ -136,8 +156,8 @@ class BoundedImplicit
         //- v1912's implicit model on the same coefficients
         autoPtr<PackingModel<CloudType>> implicit_;
 
-        //- Keep wall rebounds in the correction move
-        const bool wallImpulse_;
+        //- What the correction move does at a wall
+        const wall wallImpulse_;
 
         //- Largest correction displacement per step, in cell widths
         const scalar maxCo_;
@@ -210,10 +230,16 @@ public:
             const scalar deltaT
         ) const;
 
-        //- Whether the correction move keeps wall rebounds
+        //- Whether the correction move keeps what a wall does to it
         virtual bool keepWallImpulse() const
         {
-            return wallImpulse_;
+            return wallImpulse_ != wall::off;
+        }
+
+        //- Whether a wall absorbs the correction's normal component
+        virtual bool absorbWallCorrection() const
+        {
+            return wallImpulse_ == wall::absorb;
         }
 
         //- Close pack of its particle stress model

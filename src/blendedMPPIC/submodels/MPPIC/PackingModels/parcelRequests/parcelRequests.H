@@ -22,7 +22,9 @@ Description
       step (DDt), which costs one more force evaluation per sub-step;
     - keepWallImpulse: the correction move keeps a wall rebound (v1912's
       MPPICParcel sets U to the correction for the move and then
-      overwrites U, so a rebound during the correction move is lost).
+      overwrites U, so a rebound during the correction move is lost);
+    - absorbWallCorrection: in that move a wall takes the correction's
+      normal component instead of reflecting it.
     The answers are the packing model's, so two clouds with different
     settings do not share them; a packing model that does not derive
     from this class asks for neither.  of(model) gives a model's requests
@@ -78,6 +80,13 @@ public:
 
     //- Whether the correction move keeps wall rebounds
     virtual bool keepWallImpulse() const
+    {
+        return false;
+    }
+
+    //- Whether, in the correction move, a wall absorbs the correction's
+    //  component into it (else the patch interaction reflects it)
+    virtual bool absorbWallCorrection() const
     {
         return false;
     }
