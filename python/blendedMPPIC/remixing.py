@@ -2,14 +2,19 @@
 (doc/findings.md, 'Re-mixing with bubbling: the rule'), evaluated on the
 runs of validation/remixing/Allvalidate:
 
-    python3 -m blendedMPPIC.remixing RUNDIR CANDIDATES DEMDIR BENCHMARK OUT.md
+    python3 -m blendedMPPIC.remixing RUNDIR RECORDS CANDIDATES DEMDIR BENCHMARK OUT.md
 
 RUNDIR/<candidate>/ holds its runs (c1-U<U>, c2-U<U>, c3-U<U>, c4-*,
 c5-*), CANDIDATES the list (NAME|EDITS|what), DEMDIR scene 1's CFD-DEM
 folder (data/dem-U<U>, window), BENCHMARK the benchmark's results.dat.
-Each criterion is pass, fail, or not run (a run missing); a run that did
-not end fails its criterion.  The pick: of the candidates that pass 2-7,
+RECORDS/<candidate>/<run>/ keeps, in git, what the rule reads of each run
+that ended or stopped (its segregation and layer tables, and run.json:
+whether it ended, and why not): the table is remade from these where the
+run folder is gone (another machine), and refreshed from a run folder that
+is there.  Each criterion is pass, fail, or not run (a run missing); a run
+that did not end fails its criterion.  The pick: of the candidates that pass 2-7,
 the least criterion 1; none, if no candidate passes them all."""
+import json
 import os
 import sys
 
@@ -39,20 +44,59 @@ def stopped(case):
     return os.path.isfile(log) and "DIVERGED" in open(log, errors="replace").read()
 
 
+RUNDIR, RECORDS = "run", "data"
+TABLES = ("segregation.dat", "layers.dat")
+
+
+def keep(case, rec):
+    """Write the record of a run that ended or stopped: its tables (the
+    rows of all its start times, joined) and run.json."""
+    ended = s.ended(case)
+    state = dict(ended=ended, why="" if ended else s.fatalMessage(case))
+    os.makedirs(rec, exist_ok=True)
+    for name in TABLES:
+        path = os.path.join(rec, name)
+        try:
+            rows = s.read_table(case, name)
+        except SystemExit:
+            # stopped before its first row
+            if os.path.exists(path):
+                os.remove(path)
+            continue
+        with open(path, "w") as f:
+            f.write("# %s of %s (python/blendedMPPIC/remixing.py keep)\n"
+                    % (name, os.path.relpath(case, RUNDIR)))
+            np.savetxt(f, rows, fmt="%.10g")
+    with open(os.path.join(rec, "run.json"), "w") as f:
+        json.dump(state, f, indent=1)
+        f.write("\n")
+
+
+def source(case):
+    """(folder, ended, why) of a run: the run folder when it is there, its
+    record refreshed; else its record; Missing when neither has ended or
+    stopped."""
+    rec = os.path.join(RECORDS, os.path.relpath(case, RUNDIR))
+    if os.path.isdir(case) and (s.ended(case) or stopped(case)):
+        keep(case, rec)
+        return case, s.ended(case), "" if s.ended(case) else s.fatalMessage(case)
+    state = os.path.join(rec, "run.json")
+    if os.path.isfile(state):
+        with open(state) as f:
+            r = json.load(f)
+        return rec, r["ended"], r["why"]
+    raise Missing(case + (", not finished" if os.path.isdir(case) else ""))
+
+
 def run(case, t0, t1=float("inf")):
     """summarise() of a run that ended; a summary with 'ended' False if it
     stopped on an error; Missing if it is not there or not finished."""
-    if not os.path.isdir(case):
-        raise Missing(case)
-    ended = s.ended(case)
-    if not ended and not stopped(case):
-        raise Missing(case + ", not finished")
-    why = "" if ended else s.fatalMessage(case)
+    folder, ended, why = source(case)
     if why:
         # stopped at start-up: nothing to summarise
         return dict(ended=False, why=why)
     try:
-        r = summarise(os.path.basename(case), case, t0, t1)
+        r = summarise(os.path.basename(case), folder, t0, t1)
     except (Exception, SystemExit):
         raise Missing(case)
     r["ended"] = ended
@@ -109,16 +153,16 @@ def criterion4(d):
               ("A3", 0.8, 2.0), ("A3", 0.8, 5.0))
     parts, ok = [], True
     for name, t0, t1 in checks:
-        case = os.path.join(d, "c4-" + name)
-        if not os.path.isdir(case):
-            raise Missing(case)
-        if not s.ended(case):
-            if not stopped(case):
-                raise Missing(case + ", not finished")
+        folder, ended, _ = source(os.path.join(d, "c4-" + name))
+        if not ended:
             return False, "%s did not end" % name
-        r = s.drift(case, t0, t1)
+        r = s.drift(folder, t0, t1)
+        # nan: a layer of the profile emptied (no parcel in it), which
+        # no bound admits
         ok &= bool(r["drift"] <= r["tol"])
-        parts.append("%s %g–%g s: %.3f (bound %.3f)" % (name, t0, t1, r["drift"], r["tol"]))
+        parts.append("%s %g–%g s: %s (bound %.3f)" % (
+            name, t0, t1, "a layer emptied" if np.isnan(r["drift"]) else "%.3f" % r["drift"],
+            r["tol"]))
     return ok, "profile moves " + "; ".join(parts)
 
 
@@ -170,10 +214,12 @@ def evaluate(d, name, dem, bench):
 
 
 def main():
-    if len(sys.argv) != 6:
+    global RUNDIR, RECORDS
+    if len(sys.argv) != 7:
         print(__doc__.split("\n\n")[1], file=sys.stderr)
         sys.exit(2)
-    rundir, cands, dem, bench, out = sys.argv[1:]
+    rundir, RECORDS, cands, dem, bench, out = sys.argv[1:]
+    RUNDIR = rundir
     names = []
     for line in open(cands):
         if line.strip() and not line.startswith("#"):
