@@ -13,7 +13,9 @@ whether it ended, and why not): the table is remade from these where the
 run folder is gone (another machine), and refreshed from a run folder that
 is there.  Each criterion is pass, fail, or not run (a run missing); a run
 that did not end fails its criterion.  The pick: of the candidates that pass 2-7,
-the least criterion 1; none, if no candidate passes them all."""
+the least criterion 1, once every candidate that has failed none of 2-7 has
+all its runs; none, if each fails one of 2-7 (decided even while runs are
+missing)."""
 import json
 import os
 import sys
@@ -213,6 +215,25 @@ def evaluate(d, name, dem, bench):
     return row
 
 
+def pick(names, rows):
+    """The verdict line: a candidate that fails one of 2-7 is out whatever
+    its missing runs would give; the pick, the least criterion 1 of those
+    passing 2-7, waits for every candidate still in."""
+    passing = [n for n, _, _ in names
+               if all(rows[n][k][0] is True for k in "234567") and len(rows[n]["1"]) > 2]
+    unknown = [n for n, _, _ in names if any(rows[n][k][0] is None for k in "1234567")]
+    still = [n for n, _, _ in names if not any(rows[n][k][0] is False for k in "234567")]
+    waiting = [n for n in still if n in unknown]
+    if not still:
+        return ("**No candidate meets the rule.** Each fails the criteria marked above%s."
+                % ("; the runs still missing (%s) complete the table and cannot change "
+                   "that" % ", ".join(unknown) if unknown else ""))
+    if waiting:
+        return "No pick yet: runs missing for %s." % ", ".join(waiting)
+    best = min(passing, key=lambda n: rows[n]["1"][2])
+    return "**Pick: `%s`** (of those passing 2–7: %s)." % (best, ", ".join(passing))
+
+
 def main():
     global RUNDIR, RECORDS
     if len(sys.argv) != 7:
@@ -239,9 +260,6 @@ def main():
             ("%s: %s" % (verdict(r[k][0]), r[k][1]) if r[k][0] is not None else r[k][1])
             if k != "1" else
             ("%s" % r[k][1] if r[k][0] is not None else r[k][1]) for k in "1234567") + " |")
-    passing = [n for n, _, _ in names
-               if all(rows[n][k][0] is True for k in "234567") and len(rows[n]["1"]) > 2]
-    unknown = [n for n, _, _ in names if any(rows[n][k][0] is None for k in "1234567")]
     lines.append("")
     lines.append("Criteria: 1 scene 1 against the CFD-DEM (mean layer rms over %s m/s); "
                  "2 scene 2's least M at 1.8–2.6 m/s and M(3.0) at least 0.15 above it; "
@@ -251,13 +269,7 @@ def main():
                  "7 cost ≤ 1.05 of BAM split at 1e5 parcels."
                  % (" / ".join(C1_U), " / ".join(C3_U)))
     lines.append("")
-    if passing:
-        best = min(passing, key=lambda n: rows[n]["1"][2])
-        lines.append("**Pick: `%s`** (of those passing 2–7: %s)." % (best, ", ".join(passing)))
-    elif unknown:
-        lines.append("No pick yet: runs missing for %s." % ", ".join(unknown))
-    else:
-        lines.append("**No candidate meets the rule.** Each fails the criteria marked above.")
+    lines.append(pick(names, rows))
     open(out, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
