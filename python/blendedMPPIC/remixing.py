@@ -52,7 +52,8 @@ TABLES = ("segregation.dat", "layers.dat")
 
 def keep(case, rec):
     """Write the record of a run that ended or stopped: its tables (the
-    rows of all its start times, joined) and run.json."""
+    rows of all its start times, joined) and run.json; returns run.json's
+    state."""
     ended = s.ended(case)
     state = dict(ended=ended, why="" if ended else s.fatalMessage(case))
     os.makedirs(rec, exist_ok=True)
@@ -72,6 +73,7 @@ def keep(case, rec):
     with open(os.path.join(rec, "run.json"), "w") as f:
         json.dump(state, f, indent=1)
         f.write("\n")
+    return state
 
 
 def source(case):
@@ -80,8 +82,8 @@ def source(case):
     stopped."""
     rec = os.path.join(RECORDS, os.path.relpath(case, RUNDIR))
     if os.path.isdir(case) and (s.ended(case) or stopped(case)):
-        keep(case, rec)
-        return case, s.ended(case), "" if s.ended(case) else s.fatalMessage(case)
+        state = keep(case, rec)
+        return case, state["ended"], state["why"]
     state = os.path.join(rec, "run.json")
     if os.path.isfile(state):
         with open(state) as f:

@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from blendedMPPIC import budget, foamio, segregationData as s
+from blendedMPPIC import budget, foamio, segregationData as s, slipStats
 
 # case: (title, window start, end)
 CASES = (("scene3", "scene 3, glassIron at 0.25 m/s", 2.0, 4.0),
@@ -46,8 +46,7 @@ def speeds(case, t0, t1):
     for t in foamio.cloud_times(case, t0, t1):
         theta = 1 - foamio.read_internal(os.path.join(case, t, "alpha.air"))
         U = foamio.read_cloud(case, t, ("U",))["U"]
-        txt = open(os.path.join(case, t, "lagrangian", "kinematicCloud", "positions")).read()
-        cell = np.array([int(c) for c in re.findall(r"\)\s+(\d+)", txt)])
+        _, cell = slipStats.positions(case, t, "kinematicCloud")
         if len(cell) != len(U):
             raise SystemExit("%s/%s: %d positions, %d velocities" % (case, t, len(cell), len(U)))
         bed = theta[cell] >= BED
