@@ -112,7 +112,7 @@ def verdict(ok):
 
 
 def criterion1(d, dem):
-    rms = []
+    rms, M = [], []
     for U in C1_U:
         ref = os.path.join(dem, "data", "dem-U%s" % U)
         if not os.path.isdir(ref):
@@ -120,9 +120,11 @@ def criterion1(d, dem):
         r = run(os.path.join(d, "c1-U%s" % U), 2.0, 5.0)
         if not r["ended"]:
             return False, "did not end at %s m/s" % U
-        rms.append(profileRms(r, summarise("DEM", ref, s.demWindow(dem, U))))
+        D = summarise("DEM", ref, s.demWindow(dem, U))
+        rms.append(profileRms(r, D))
+        M.append((r["M"], D["M"]))
     return True, "layer rms %s; mean **%.3f**" % (
-        " / ".join("%.3f" % x for x in rms), np.mean(rms)), float(np.mean(rms))
+        " / ".join("%.3f" % x for x in rms), np.mean(rms)), float(np.mean(rms)), M
 
 
 def criterion2(d):
@@ -137,11 +139,11 @@ def criterion2(d):
     rise = M[-1] - M[k]
     ok = 1.8 <= least <= 2.6 and rise >= 0.15
     return ok, "M %s at %s m/s; least at %s, M(3.0) − least %+.3f" % (
-        " / ".join("%.3f" % m for m in M), " / ".join(C2_U), C2_U[k], rise)
+        " / ".join("%.3f" % m for m in M), " / ".join(C2_U), C2_U[k], rise), M
 
 
 def criterion3(d):
-    parts, ok = [], True
+    parts, ok, nums = [], True, []
     for U in C3_U:
         r = run(os.path.join(d, "c3-U%s" % U), 3.0)
         if not r["ended"]:
@@ -149,7 +151,9 @@ def criterion3(d):
         low = r["profile"][0]
         ok &= r["M"] < 1 and low >= 0.9
         parts.append("%.3f, %.2f" % (r["M"], low))
-    return ok, "M, lowest layer's iron: %s at %s m/s" % ("; ".join(parts), " / ".join(C3_U))
+        nums.append((r["M"], low))
+    return ok, "M, lowest layer's iron: %s at %s m/s" % (
+        "; ".join(parts), " / ".join(C3_U)), nums
 
 
 def criterion4(d):
@@ -236,6 +240,49 @@ def pick(names, rows):
     return "**Pick: `%s`** (of those passing 2–7: %s)." % (best, ", ".join(passing))
 
 
+def plot(names, rows, png):
+    """The numbers of criteria 1-3 that people would rather look at: M
+    against U in scenes 1 (with the CFD-DEM) and 2 (the band where the
+    experiment's least M lies), scene 3's M and its lowest layer's iron
+    (with the bound 0.9).  A candidate whose runs of a scene are not all
+    there is left out of that panel."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(2, 2, figsize=(10, 7))
+    (a1, a2), (a3, a4) = ax
+    dem = None
+    for i, (n, _, _) in enumerate(names):
+        st = dict(marker="os^vD"[i % 5], color="C%d" % i, label=n)
+        r = rows[n]
+        if len(r["1"]) > 3:
+            a1.plot([float(u) for u in C1_U], [m for m, _ in r["1"][3]], **st)
+            dem = [m for _, m in r["1"][3]]
+        if len(r["2"]) > 2:
+            a2.plot([float(u) for u in C2_U], r["2"][2], **st)
+        if len(r["3"]) > 2:
+            a3.plot([float(u) for u in C3_U], [m for m, _ in r["3"][2]], **st)
+            a4.plot([float(u) for u in C3_U], [x for _, x in r["3"][2]], **st)
+    if dem:
+        a1.plot([float(u) for u in C1_U], dem, "k--s", label="CFD-DEM")
+    a2.axvspan(1.8, 2.6, color="grey", alpha=0.15, label="least M (experiment)")
+    a3.axhline(1, color="grey", ls=":")
+    a4.axhline(0.9, color="grey", ls=":", label="bound 0.9")
+    for a, title, yl in ((a1, "1: scene 1, the DEM box (t 2–5 s)", "M"),
+                         (a2, "2: scene 2 (t ≥ 2 s)", "M"),
+                         (a3, "3: scene 3, glass up where M < 1 (t ≥ 3 s)", "M"),
+                         (a4, "3: scene 3's lowest layer", "iron fraction")):
+        a.set_title(title, fontsize=9)
+        a.set_xlabel("U (m/s)")
+        a.set_ylabel(yl)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    fig.suptitle("Issue 38's rule: the candidates (validation/remixing)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
 def main():
     global RUNDIR, RECORDS
     if len(sys.argv) != 7:
@@ -272,6 +319,10 @@ def main():
                  % (" / ".join(C1_U), " / ".join(C3_U)))
     lines.append("")
     lines.append(pick(names, rows))
+    png = os.path.splitext(out)[0] + ".png"
+    plot(names, rows, png)
+    lines.append("")
+    lines.append("![criteria 1-3](%s)" % os.path.basename(png))
     open(out, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
