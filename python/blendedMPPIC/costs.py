@@ -12,14 +12,17 @@ same entry and arguments.  A study that took less than MIN_CPU seconds of
 CPU (10; BLENDEDMPPIC_COSTS_MIN overrides) made no runs, only its table
 from the runs already there, and is not recorded: it would hide what the
 runs cost.  The docs take the table from there
-(docs.py: 'table validation/costs.md')."""
+(docs.py: 'table validation/costs.md'); a record in the repository's table
+remakes those blocks of the documents at once, so that they do not go
+stale."""
 import os
 import sys
 
 from blendedMPPIC.docs import markdown_tables
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-TABLE = os.environ.get("BLENDEDMPPIC_COSTS") or os.path.join(ROOT, "validation", "costs.md")
+DEFAULT = os.path.join(ROOT, "validation", "costs.md")
+TABLE = os.environ.get("BLENDEDMPPIC_COSTS") or DEFAULT
 MIN_CPU = float(os.environ.get("BLENDEDMPPIC_COSTS_MIN") or 10)
 HEADER = ["study", "arguments", "CPU [s]", "wall [s]", "CPU / wall"]
 TITLE = ("# What each study cost when it last ran to the end\n\n"
@@ -56,6 +59,10 @@ def record(entry, args, cpu, wall):
     with open(tmp, "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(tmp, TABLE)
+    if TABLE == DEFAULT:
+        # the documents that show the table follow it (docs' block)
+        from blendedMPPIC.docs import update_block
+        update_block("table validation/costs.md")
 
 
 def main():

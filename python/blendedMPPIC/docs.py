@@ -423,6 +423,25 @@ def regenerate(text):
         lambda m: "<!--@%s-->%s<!--/-->" % (m.group(1), cite(m.group(1))), part))
 
 
+def update_block(name):
+    """Remake only the blocks named `name` in every document (a study
+    that rewrote the table they show: costs.py); the rest of each
+    document is left as it is.  Returns the documents changed."""
+    changed = []
+    for doc in documents():
+        path = os.path.join(ROOT, doc)
+        with open(path) as f:
+            text = f.read()
+        new = outside(FENCE, text, lambda part: BLOCK.sub(
+            lambda m: "<!-- begin %s -->\n%s\n<!-- end %s -->" % (name, generate(name), name)
+            if m.group(1) == name else m.group(0), part))
+        if new != text:
+            with open(path, "w") as f:
+                f.write(new)
+            changed.append(doc)
+    return changed
+
+
 NUMBERS = re.compile(r"(?<![\w.])[-+]?\d+\.\d+(?![\w.])")
 
 
