@@ -414,11 +414,20 @@ def outside(code, text, fn):
     return "".join(out + [fn(text[last:])])
 
 
+def remake_blocks(text, only=None):
+    """The text with its generated blocks remade (those named `only`, if
+    given)."""
+    def block(m):
+        name = m.group(1)
+        if only is not None and name != only:
+            return m.group(0)
+        return "<!-- begin %s -->\n%s\n<!-- end %s -->" % (name, generate(name), name)
+    return outside(FENCE, text, lambda part: BLOCK.sub(block, part))
+
+
 def regenerate(text):
     """The text with its blocks and citations remade."""
-    text = outside(FENCE, text, lambda part: BLOCK.sub(
-        lambda m: "<!-- begin %s -->\n%s\n<!-- end %s -->"
-        % (m.group(1), generate(m.group(1)), m.group(1)), part))
+    text = remake_blocks(text)
     return outside(CODE, text, lambda part: CITE.sub(
         lambda m: "<!--@%s-->%s<!--/-->" % (m.group(1), cite(m.group(1))), part))
 
@@ -432,9 +441,7 @@ def update_block(name):
         path = os.path.join(ROOT, doc)
         with open(path) as f:
             text = f.read()
-        new = outside(FENCE, text, lambda part: BLOCK.sub(
-            lambda m: "<!-- begin %s -->\n%s\n<!-- end %s -->" % (name, generate(name), name)
-            if m.group(1) == name else m.group(0), part))
+        new = remake_blocks(text, name)
         if new != text:
             with open(path, "w") as f:
                 f.write(new)
