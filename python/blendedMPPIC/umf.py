@@ -24,6 +24,9 @@ def cd_re(re):
     return 0.44*re if re > 1000 else 24.0*(1.0 + 0.15*re**0.687)
 
 
+DRAGS = ("ErgunWenYuDrag", "PlessisMasliyahDrag", "WenYuDrag", "sphereDrag")
+
+
 def sp_per_mass(law, u_rel, d, rho, alphac, rhoc, mu):
     """Sp/mass of one particle (1/s) at slip |u_rel| (m/s)."""
     re = rhoc*u_rel*d/mu
@@ -72,7 +75,7 @@ def umfMix(types, law="WenYuDrag", alphac=0.41, rhoc=1.2, mu=1.8e-5):
 
 def main():
     a = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    a.add_argument("--drag", default="WenYuDrag")
+    a.add_argument("--drag", default="WenYuDrag", choices=DRAGS)
     a.add_argument("--rhoc", type=float, default=1.2)
     a.add_argument("--mu", type=float, default=1.8e-5)
     a.add_argument("--alphac", type=float, default=0.41)
@@ -81,6 +84,8 @@ def main():
     a.add_argument("--value", action="store_true",
                    help="print only the U_mf (m/s): the type's for one type, else the mixture's")
     o = a.parse_args()
+    if not 0 < o.alphac < 1:
+        a.error("--alphac %g: the gas volume fraction lies in (0, 1)" % o.alphac)
     types = [tuple(float(x) for x in t.split(":")) for t in o.type]
     s = sum(w for _, _, w in types)
     types = [(d, r, w/s) for d, r, w in types]
