@@ -28,13 +28,6 @@ from blendedMPPIC import segregationData as sd
 G = 9.81
 
 
-def solver_log(case):
-    """The log of the case's solver (its controlDict's application)."""
-    cd = open(os.path.join(case, "system", "controlDict")).read()
-    m = re.search(r"^\s*application\s+(\w+)\s*;", cd, re.M)
-    return os.path.join(case, "log." + (m.group(1) if m else "blendedMPPICFoam"))
-
-
 def main():
     case, prefix, title, stagesArg = sys.argv[1:5]
     stages = [tuple(map(float, s.split())) for s in stagesArg.split(";")]
@@ -46,7 +39,7 @@ def main():
     p0 = open(os.path.join(case, "0.orig", "p")).read()
     kinematic = re.search(r"dimensions\s*\[\s*0\s+2\s+-2", p0) is not None
 
-    text = open(solver_log(case)).read()
+    text = open(sd.solver_log(case)).read()
     # each type's density, once (a log of a run restarted in it, as the
     # CFD-DEM's after its settling, prints the bed twice)
     rhos = dict((int(k), float(r)) for k, r in
